@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(tasp VERSION 0.1.0 LANGUAGES CXX)
+
+# TASP Studio: Task and Skill Planning. See README.md and docs/ARCHITECTURE.md.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TASP_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(TASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TASP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(TASP_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Warning and sanitizer flags travel through one interface target so every
+# module gets the same set.
+add_library(tasp_build_flags INTERFACE)
+target_compile_options(tasp_build_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wunused
+                       -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough)
+if(TASP_WERROR)
+  target_compile_options(tasp_build_flags INTERFACE -Werror)
+endif()
+if(TASP_SANITIZE)
+  target_compile_options(tasp_build_flags INTERFACE -fsanitize=address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(tasp_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+include(cmake/TaspModule.cmake)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(TASP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Fails the build when a core module includes a module it must not
+# (docs/ARCHITECTURE.md, "Modules and the direction of dependencies").
+add_custom_target(check_module_dependencies ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -P ${CMAKE_SOURCE_DIR}/cmake/CheckModuleDependencies.cmake
+  COMMENT "Checking core module include directions"
+  VERBATIM)

@@ -1,0 +1,7 @@
+# One static library per module; add_subdirectory order follows the
+# dependency direction (docs/ARCHITECTURE.md).
+add_subdirectory(common)
+add_subdirectory(pddl)
+add_subdirectory(validate)
+add_subdirectory(symbolic)
+add_subdirectory(grounding)

@@ -1,0 +1,2 @@
+tasp_core_module(NAME common
+  SOURCES src/diagnostics.cpp src/budget.cpp)

@@ -1,0 +1,61 @@
+#pragma once
+// core/common budgets: one stop/budget type flows through every long call.
+// A Budget combines a cancel flag (set from any thread through a StopSource)
+// with an optional wall-clock deadline. Long loops poll `exhausted()`
+// between steps; it is cheap enough to call every iteration.
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <optional>
+
+namespace tasp {
+
+class StopToken {
+ public:
+  StopToken() = default;
+  [[nodiscard]] bool stopRequested() const {
+    return flag_ && flag_->load(std::memory_order_relaxed);
+  }
+
+ private:
+  friend class StopSource;
+  explicit StopToken(std::shared_ptr<const std::atomic<bool>> flag) : flag_(std::move(flag)) {}
+  std::shared_ptr<const std::atomic<bool>> flag_;
+};
+
+// Owned by whoever may cancel a run (the GUI, a signal handler, a test).
+class StopSource {
+ public:
+  StopSource() : flag_(std::make_shared<std::atomic<bool>>(false)) {}
+  void requestStop() { flag_->store(true, std::memory_order_relaxed); }
+  [[nodiscard]] StopToken token() const { return StopToken(flag_); }
+
+ private:
+  std::shared_ptr<std::atomic<bool>> flag_;
+};
+
+enum class StopReason { None, Cancelled, TimeLimit };
+
+class Budget {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  Budget() = default;
+  static Budget unlimited() { return Budget(); }
+  // A budget of `seconds` from now (no deadline when seconds <= 0 is false:
+  // zero or negative seconds means "already exhausted").
+  static Budget seconds(double seconds, StopToken token = {});
+
+  [[nodiscard]] Budget withToken(StopToken token) const;
+
+  // Why the run must stop now, or StopReason::None.
+  [[nodiscard]] StopReason exhausted() const;
+  [[nodiscard]] std::optional<double> remainingSeconds() const;
+
+ private:
+  StopToken token_;
+  std::optional<Clock::time_point> deadline_;
+};
+
+}  // namespace tasp

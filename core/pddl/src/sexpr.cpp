@@ -1,0 +1,187 @@
+#include "sexpr.hpp"
+
+#include "tasp/pddl/parser.hpp"
+
+namespace tasp::pddl::detail {
+
+void ErrorBudget::error(SourceRange range, std::string message) {
+  if (count_ > limit_) return;
+  if (count_ == limit_) {
+    diags_.error(file_, range, "too many errors; stopping here");
+    ++count_;
+    return;
+  }
+  ++count_;
+  diags_.error(file_, range, std::move(message));
+}
+
+void ErrorBudget::warning(SourceRange range, std::string message) {
+  if (count_ >= limit_) return;
+  diags_.warning(file_, range, std::move(message));
+}
+
+std::string posText(SourcePos pos) {
+  return std::to_string(pos.line) + ":" + std::to_string(pos.col);
+}
+
+namespace {
+
+bool isSpace(unsigned char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
+
+// Characters allowed in a PDDL name: printable ASCII except parentheses and ';'.
+bool isNameChar(unsigned char c) {
+  return c > 0x20 && c < 0x7f && c != '(' && c != ')' && c != ';';
+}
+
+class Reader {
+ public:
+  Reader(std::string_view text, ErrorBudget& errors) : text_(text), errors_(errors) {}
+
+  std::vector<SExpr> run() {
+    std::vector<SExpr> top;
+    // stack_[i] is an open list; skipDepth_ counts lists opened past the limit.
+    while (!errors_.full()) {
+      skipSpaceAndComments();
+      if (at_ >= text_.size()) break;
+      const unsigned char c = static_cast<unsigned char>(text_[at_]);
+      const SourcePos start = pos();
+      if (c == '(') {
+        advance();
+        if (stack_.size() >= kMaxNesting || skipDepth_ > 0) {
+          if (skipDepth_ == 0) {
+            errors_.error({start, pos()}, "parentheses nested deeper than " +
+                                              std::to_string(kMaxNesting) +
+                                              " levels; skipping this expression");
+          }
+          ++skipDepth_;
+          continue;
+        }
+        SExpr list;
+        list.isList = true;
+        list.range.begin = start;
+        stack_.push_back(std::move(list));
+      } else if (c == ')') {
+        advance();
+        if (skipDepth_ > 0) {
+          --skipDepth_;
+          continue;
+        }
+        if (stack_.empty()) {
+          errors_.error({start, pos()}, "unmatched ')'");
+          continue;
+        }
+        SExpr done = std::move(stack_.back());
+        stack_.pop_back();
+        done.range.end = pos();
+        attach(top, std::move(done));
+      } else if (isNameChar(c)) {
+        SExpr atom;
+        atom.range.begin = start;
+        std::size_t len = 0;
+        while (at_ < text_.size() && isNameChar(static_cast<unsigned char>(text_[at_]))) {
+          if (len < kMaxNameLength) {
+            char ch = text_[at_];
+            if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');
+            atom.text.push_back(ch);
+          }
+          ++len;
+          advance();
+        }
+        atom.range.end = pos();
+        if (len > kMaxNameLength) {
+          errors_.error(atom.range, "name of " + std::to_string(len) +
+                                        " characters is longer than the limit of " +
+                                        std::to_string(kMaxNameLength));
+        }
+        if (skipDepth_ == 0) attach(top, std::move(atom));
+      } else {
+        // Binary garbage or non-ASCII outside comments: one error per run.
+        while (at_ < text_.size()) {
+          const auto b = static_cast<unsigned char>(text_[at_]);
+          if (isSpace(b) || isNameChar(b) || b == '(' || b == ')' || b == ';') break;
+          advance();
+        }
+        char hex[8];
+        static const char* digits = "0123456789abcdef";
+        hex[0] = '0';
+        hex[1] = 'x';
+        hex[2] = digits[c >> 4];
+        hex[3] = digits[c & 15];
+        hex[4] = 0;
+        errors_.error({start, pos()}, std::string("unexpected character ") + hex +
+                                          " (PDDL names use printable ASCII)");
+      }
+    }
+    if (!stack_.empty() && !errors_.full()) {
+      // The innermost unclosed list is where the missing ')' belongs: every
+      // list opened after it was closed.
+      const SExpr& innermost = stack_.back();
+      std::string msg = "unbalanced parenthesis: '(' opened at " +
+                        posText(innermost.range.begin) + " is never closed";
+      if (stack_.size() > 1) {
+        msg += " (" + std::to_string(stack_.size()) + " lists are open at the end of the file)";
+      }
+      errors_.error({innermost.range.begin, innermost.range.begin}, msg);
+    }
+    // Close what is still open so the builders can report more.
+    while (!stack_.empty()) {
+      SExpr done = std::move(stack_.back());
+      stack_.pop_back();
+      done.range.end = pos();
+      attach(top, std::move(done));
+    }
+    return top;
+  }
+
+ private:
+  void attach(std::vector<SExpr>& top, SExpr&& e) {
+    if (stack_.empty()) {
+      top.push_back(std::move(e));
+    } else {
+      stack_.back().items.push_back(std::move(e));
+    }
+  }
+
+  void advance() {
+    if (text_[at_] == '\n') {
+      ++line_;
+      col_ = 1;
+    } else {
+      ++col_;
+    }
+    ++at_;
+  }
+
+  void skipSpaceAndComments() {
+    while (at_ < text_.size()) {
+      const auto c = static_cast<unsigned char>(text_[at_]);
+      if (isSpace(c)) {
+        advance();
+      } else if (c == ';') {
+        while (at_ < text_.size() && text_[at_] != '\n') advance();
+      } else {
+        break;
+      }
+    }
+  }
+
+  [[nodiscard]] SourcePos pos() const { return {line_, col_}; }
+
+  std::string_view text_;
+  ErrorBudget& errors_;
+  std::size_t at_ = 0;
+  std::uint32_t line_ = 1;
+  std::uint32_t col_ = 1;
+  std::vector<SExpr> stack_;
+  std::size_t skipDepth_ = 0;
+};
+
+}  // namespace
+
+std::vector<SExpr> readSExprs(std::string_view text, ErrorBudget& errors) {
+  return Reader(text, errors).run();
+}
+
+}  // namespace tasp::pddl::detail

@@ -1,0 +1,46 @@
+#pragma once
+// core/symbolic heuristics over the delete relaxation.
+//
+// All of them ignore negative conditions and delete effects (a relaxation,
+// so admissible ones stay admissible). Conditional effects become relaxed
+// operators of their own whose preconditions are the operator's plus the
+// effect's condition. h^max stays admissible under that split; LM-cut does
+// not (a cut could charge one operator several times), so `makeHeuristic`
+// refuses "lmcut" on tasks with conditional effects and searches fall back
+// to h^max there.
+//
+// A heuristic object keeps scratch memory; it is not thread-safe. Use one per
+// search thread.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tasp/symbolic/state.hpp"
+#include "tasp/symbolic/task.hpp"
+
+namespace tasp::symbolic {
+
+inline constexpr Cost kDeadEnd = -1;
+
+// How a heuristic sees operator costs: as given, all 1, or cost + 1 (the
+// last keeps zero-cost operators from looking free in greedy search).
+enum class CostType { Normal, Unit, PlusOne };
+
+class Heuristic {
+ public:
+  virtual ~Heuristic() = default;
+  // Estimated cost to a goal, or kDeadEnd when no goal is reachable (proved
+  // by the relaxation). `preferred`, when given and supported, receives the
+  // operators the heuristic suggests (applicable in `s`).
+  virtual Cost evaluate(StateView s, std::vector<OpId>* preferred) = 0;
+  [[nodiscard]] virtual bool admissible() const = 0;
+  [[nodiscard]] virtual std::string name() const = 0;
+};
+
+// "blind", "hmax", "hadd", "ff", "lmcut". Returns nullptr for an unknown
+// name or for "lmcut" on a task with conditional effects.
+std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const Task& task,
+                                         CostType costType = CostType::Normal);
+
+}  // namespace tasp::symbolic

@@ -1,0 +1,520 @@
+#include "tasp/symbolic/search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <memory>
+#include <new>
+#include <queue>
+
+#include "tasp/symbolic/heuristics.hpp"
+#include "tasp/symbolic/state.hpp"
+
+namespace tasp::symbolic {
+
+const char* toString(SearchStatus s) {
+  switch (s) {
+    case SearchStatus::Solved: return "solved";
+    case SearchStatus::Unsolvable: return "unsolvable";
+    case SearchStatus::TimeLimit: return "time limit";
+    case SearchStatus::Cancelled: return "cancelled";
+    case SearchStatus::MemoryLimit: return "memory limit";
+  }
+  return "?";
+}
+
+const std::vector<std::string>& plannerNames() {
+  static const std::vector<std::string> names = {"gbfs",       "eager-gbfs",  "astar",
+                                                 "astar-hmax", "astar-blind", "anytime"};
+  return names;
+}
+
+bool isKnownPlanner(const std::string& name) {
+  const auto& n = plannerNames();
+  return std::find(n.begin(), n.end(), name) != n.end();
+}
+
+namespace {
+
+constexpr Cost kInfCost = std::numeric_limits<Cost>::max() / 4;
+constexpr StateId kNoState = std::numeric_limits<StateId>::max();
+constexpr OpId kNoOp = std::numeric_limits<OpId>::max();
+
+enum class Step { Continue, Solved, Exhausted };
+
+struct Node {
+  Cost g = kInfCost;
+  Cost h = -2;  // -2: not evaluated yet
+  StateId parent = kNoState;
+  OpId op = kNoOp;
+  bool closed = false;
+};
+
+// State registry plus per-state bookkeeping shared by the engines.
+class SearchSpace {
+ public:
+  explicit SearchSpace(const Task& task) : registry(task.numFacts()) {}
+  Node& node(StateId id) {
+    if (id >= nodes.size()) nodes.resize(static_cast<std::size_t>(id) + 1);
+    return nodes[id];
+  }
+  Plan planTo(const Task& task, StateId goal) {
+    Plan p;
+    for (StateId s = goal; nodes[s].parent != kNoState; s = nodes[s].parent) {
+      p.ops.push_back(nodes[s].op);
+    }
+    std::reverse(p.ops.begin(), p.ops.end());
+    p.cost = planCost(task, p.ops);
+    return p;
+  }
+  StateRegistry registry;
+  std::vector<Node> nodes;
+};
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  virtual Step step() = 0;
+  [[nodiscard]] virtual Cost bestH() const = 0;
+  std::optional<Plan> plan;
+  SearchStats stats;
+};
+
+// Two open lists (all successors / preferred successors) that alternate;
+// progress in h boosts the preferred one, as in LAMA and FD.
+template <class Entry>
+class DualQueue {
+ public:
+  explicit DualQueue(bool usePreferred) : usePreferred_(usePreferred) {}
+  void push(const Entry& e, bool preferred) {
+    queues_[0].push(e);
+    if (usePreferred_ && preferred) queues_[1].push(e);
+  }
+  bool empty() const { return queues_[0].empty() && queues_[1].empty(); }
+  Entry pop() {
+    int q = 0;
+    if (queues_[0].empty()) {
+      q = 1;
+    } else if (!queues_[1].empty()) {
+      q = priority_[1] <= priority_[0] ? 1 : 0;
+    }
+    ++priority_[q];
+    Entry e = queues_[q].top();
+    queues_[q].pop();
+    return e;
+  }
+  void boostPreferred() {
+    if (usePreferred_) priority_[1] -= 1000;
+  }
+
+ private:
+  bool usePreferred_;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queues_[2];
+  long priority_[2] = {0, 0};
+};
+
+// Lazy greedy best-first: successors enter the queue with their parent's
+// h and are evaluated only when popped.
+class LazyGbfs final : public Engine {
+ public:
+  LazyGbfs(const Task& task, Heuristic& h, std::optional<Cost> bound)
+      : task_(task), h_(h), succ_(task), space_(task), buffer_(task.numFacts()), bound_(bound),
+        open_(true) {}
+
+  Step step() override {
+    if (!started_) return start();
+    while (!open_.empty()) {
+      const Entry e = open_.pop();
+      const auto [key, order, parent, op] = e;
+      (void)key;
+      (void)order;
+      const Cost g = space_.node(parent).g + task_.ops[op].cost;
+      if (bound_ && g >= *bound_) continue;
+      succ_.apply(space_.registry.get(parent), op, buffer_);
+      bool isNew = false;
+      const StateId id = space_.registry.insert(buffer_.view(), isNew);
+      ++stats.generated;
+      Node& n = space_.node(id);
+      if (n.closed) continue;
+      n.closed = true;
+      n.g = g;
+      n.parent = parent;
+      n.op = op;
+      return expand(id);
+    }
+    return Step::Exhausted;
+  }
+  [[nodiscard]] Cost bestH() const override { return bestH_; }
+
+ private:
+  using Entry = std::tuple<Cost, std::uint64_t, StateId, OpId>;
+
+  Step start() {
+    started_ = true;
+    StateBuffer init(task_.numFacts());
+    for (FactId f : task_.init) init.set(f);
+    bool isNew = false;
+    const StateId id = space_.registry.insert(init.view(), isNew);
+    Node& n = space_.node(id);
+    n.g = 0;
+    n.closed = true;
+    return expand(id);
+  }
+
+  Step expand(StateId id) {
+    const StateView s = space_.registry.get(id);
+    const Cost h = h_.evaluate(s, &preferred_);
+    ++stats.evaluated;
+    space_.node(id).h = h;
+    if (h == kDeadEnd) {
+      ++stats.deadEnds;
+      return Step::Continue;
+    }
+    if (isGoal(task_, s)) {
+      plan = space_.planTo(task_, id);
+      return Step::Solved;
+    }
+    ++stats.expanded;
+    if (h < bestH_) {
+      bestH_ = h;
+      open_.boostPreferred();
+    }
+    succ_.applicable(s, applicable_);
+    // Preferred successors first so ties favour them.
+    for (OpId op : preferred_) {
+      open_.push(Entry{h, counter_++, id, op}, true);
+    }
+    for (OpId op : applicable_) {
+      if (std::find(preferred_.begin(), preferred_.end(), op) != preferred_.end()) continue;
+      open_.push(Entry{h, counter_++, id, op}, false);
+    }
+    return Step::Continue;
+  }
+
+  const Task& task_;
+  Heuristic& h_;
+  SuccessorGenerator succ_;
+  SearchSpace space_;
+  StateBuffer buffer_;
+  std::optional<Cost> bound_;
+  DualQueue<Entry> open_;
+  std::vector<OpId> preferred_, applicable_;
+  std::uint64_t counter_ = 0;
+  Cost bestH_ = kInfCost;
+  bool started_ = false;
+};
+
+// Eager best-first search with f = wG*g + wH*h: A* (1, 1), weighted A*
+// (1, w), greedy (0, 1). Goal test at expansion, so A* returns optimal plans
+// with an admissible heuristic; closed nodes are reopened when reached more
+// cheaply (LM-cut is not consistent).
+class EagerSearch final : public Engine {
+ public:
+  struct Config {
+    Cost weightG = 1;
+    Cost weightH = 1;
+    bool usePreferred = false;
+    bool goalTestAtGeneration = false;  // greedy only
+    bool pruneWithH = false;            // bound on g + h (admissible h only)
+  };
+  EagerSearch(const Task& task, Heuristic& h, Config cfg, std::optional<Cost> bound)
+      : task_(task), h_(h), cfg_(cfg), succ_(task), space_(task), buffer_(task.numFacts()),
+        bound_(bound), open_(cfg.usePreferred) {}
+
+  Step step() override {
+    if (!started_) return start();
+    while (!open_.empty()) {
+      const auto [f, hKey, order, id, g] = open_.pop();
+      (void)f;
+      (void)hKey;
+      (void)order;
+      Node& n = space_.node(id);
+      if (g != n.g) continue;  // stale entry
+      if (n.closed) continue;
+      n.closed = true;
+      const StateView s = space_.registry.get(id);
+      if (isGoal(task_, s)) {
+        plan = space_.planTo(task_, id);
+        return Step::Solved;
+      }
+      ++stats.expanded;
+      if (n.h < bestH_) {
+        bestH_ = n.h;
+        open_.boostPreferred();
+      }
+      if (cfg_.usePreferred) {
+        h_.evaluate(s, &preferred_);  // recompute for this state's preferred operators
+      }
+      succ_.applicable(s, applicable_);
+      const Cost parentG = n.g;
+      for (OpId op : applicable_) {
+        const Cost ng = parentG + task_.ops[op].cost;
+        if (bound_ && ng >= *bound_) continue;
+        succ_.apply(space_.registry.get(id), op, buffer_);
+        bool isNew = false;
+        const StateId sid = space_.registry.insert(buffer_.view(), isNew);
+        ++stats.generated;
+        Node& m = space_.node(sid);
+        if (isNew) {
+          m.h = h_.evaluate(buffer_.view(), nullptr);
+          ++stats.evaluated;
+          if (m.h == kDeadEnd) ++stats.deadEnds;
+        }
+        if (m.h == kDeadEnd) continue;
+        if (ng >= m.g) continue;
+        if (cfg_.pruneWithH && bound_ && ng + m.h >= *bound_) continue;
+        if (m.closed) {
+          ++stats.reopened;
+          m.closed = false;
+        }
+        m.g = ng;
+        m.parent = id;
+        m.op = op;
+        if (cfg_.goalTestAtGeneration && isGoal(task_, buffer_.view())) {
+          plan = space_.planTo(task_, sid);
+          return Step::Solved;
+        }
+        const bool pref = cfg_.usePreferred &&
+                          std::find(preferred_.begin(), preferred_.end(), op) != preferred_.end();
+        push(sid, pref);
+      }
+      return Step::Continue;
+    }
+    return Step::Exhausted;
+  }
+  [[nodiscard]] Cost bestH() const override { return bestH_; }
+
+ private:
+  using Entry = std::tuple<Cost, Cost, std::uint64_t, StateId, Cost>;
+
+  void push(StateId id, bool preferred) {
+    const Node& n = space_.node(id);
+    const Cost f = cfg_.weightG * n.g + cfg_.weightH * n.h;
+    open_.push(Entry{f, n.h, counter_++, id, n.g}, preferred);
+  }
+
+  Step start() {
+    started_ = true;
+    StateBuffer init(task_.numFacts());
+    for (FactId f : task_.init) init.set(f);
+    bool isNew = false;
+    const StateId id = space_.registry.insert(init.view(), isNew);
+    Node& n = space_.node(id);
+    n.g = 0;
+    n.h = h_.evaluate(init.view(), nullptr);
+    ++stats.evaluated;
+    if (n.h == kDeadEnd) {
+      ++stats.deadEnds;
+      return Step::Exhausted;
+    }
+    push(id, false);
+    return Step::Continue;
+  }
+
+  const Task& task_;
+  Heuristic& h_;
+  Config cfg_;
+  SuccessorGenerator succ_;
+  SearchSpace space_;
+  StateBuffer buffer_;
+  std::optional<Cost> bound_;
+  DualQueue<Entry> open_;
+  std::vector<OpId> preferred_, applicable_;
+  std::uint64_t counter_ = 0;
+  Cost bestH_ = kInfCost;
+  bool started_ = false;
+};
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Runs an engine to completion or to the budget; fills status and stats.
+SearchStatus drive(Engine& engine, const SearchOptions& opt, const std::string& label,
+                   SearchStats& total) {
+  const auto t0 = Clock::now();
+  auto lastReport = t0;
+  SearchStatus status = SearchStatus::Unsolvable;
+  std::uint64_t steps = 0;
+  for (;;) {
+    const Step r = engine.step();
+    if (r == Step::Solved) {
+      status = SearchStatus::Solved;
+      break;
+    }
+    if (r == Step::Exhausted) {
+      status = SearchStatus::Unsolvable;
+      break;
+    }
+    if ((++steps & 63) == 0) {
+      const StopReason why = opt.budget.exhausted();
+      if (why == StopReason::Cancelled) {
+        status = SearchStatus::Cancelled;
+        break;
+      }
+      if (why == StopReason::TimeLimit) {
+        status = SearchStatus::TimeLimit;
+        break;
+      }
+      if (opt.progress && since(lastReport) >= 1.0) {
+        lastReport = Clock::now();
+        const auto& st = engine.stats;
+        report(opt.progress,
+               {"search.progress",
+                label + ": expanded " + std::to_string(st.expanded) + ", best h " +
+                    std::to_string(engine.bestH()),
+                {{"expanded", static_cast<double>(st.expanded)},
+                 {"generated", static_cast<double>(st.generated)},
+                 {"best_h", static_cast<double>(engine.bestH())},
+                 {"seconds", since(t0)}}});
+      }
+    }
+  }
+  total.expanded += engine.stats.expanded;
+  total.generated += engine.stats.generated;
+  total.evaluated += engine.stats.evaluated;
+  total.reopened += engine.stats.reopened;
+  total.deadEnds += engine.stats.deadEnds;
+  return status;
+}
+
+std::string optimalHeuristicName(const Task& task) {
+  return task.hasConditionalEffects() ? "hmax" : "lmcut";
+}
+
+SearchResult runAnytime(const Task& task, const SearchOptions& opt) {
+  SearchResult res;
+  res.planner = "anytime";
+  res.heuristic = "ff, " + optimalHeuristicName(task);
+  auto found = [&](const Plan& p, const std::string& how) {
+    if (res.plan && p.cost >= res.plan->cost) return;
+    res.plan = p;
+    report(opt.progress, {"search.plan-improved",
+                          how + ": plan of cost " + std::to_string(p.cost) + ", " +
+                              std::to_string(p.ops.size()) + " steps",
+                          {{"cost", static_cast<double>(p.cost)}}});
+    if (opt.onPlan) opt.onPlan(p);
+  };
+  auto stopped = [&](SearchStatus st) {
+    res.status = res.plan ? SearchStatus::Solved : st;
+    return res;
+  };
+
+  auto ff = makeHeuristic("ff", task, CostType::PlusOne);
+  {
+    LazyGbfs gbfs(task, *ff, opt.costBound);
+    const SearchStatus st = drive(gbfs, opt, "anytime/gbfs", res.stats);
+    if (st == SearchStatus::Solved) {
+      found(*gbfs.plan, "gbfs");
+    } else if (st == SearchStatus::Unsolvable) {
+      res.status = SearchStatus::Unsolvable;
+      res.provedOptimal = false;
+      return res;
+    } else {
+      return stopped(st);
+    }
+  }
+  for (Cost w : {5, 3, 2, 1}) {
+    EagerSearch::Config cfg;
+    cfg.weightG = 1;
+    cfg.weightH = w;
+    EagerSearch wa(task, *ff, cfg, res.plan->cost);
+    const SearchStatus st = drive(wa, opt, "anytime/wa*" + std::to_string(w), res.stats);
+    if (st == SearchStatus::Solved) {
+      found(*wa.plan, "weighted A* w=" + std::to_string(w));
+    } else if (st == SearchStatus::Unsolvable) {
+      // Exhausted with only g-pruning: no cheaper plan exists.
+      res.provedOptimal = true;
+      res.status = SearchStatus::Solved;
+      return res;
+    } else {
+      return stopped(st);
+    }
+  }
+  auto admissible = makeHeuristic(optimalHeuristicName(task), task);
+  for (;;) {
+    EagerSearch::Config cfg;
+    cfg.pruneWithH = true;
+    EagerSearch astar(task, *admissible, cfg, res.plan->cost);
+    const SearchStatus st = drive(astar, opt, "anytime/astar", res.stats);
+    if (st == SearchStatus::Solved) {
+      found(*astar.plan, "A*");
+      res.provedOptimal = true;
+      res.status = SearchStatus::Solved;
+      return res;
+    }
+    if (st == SearchStatus::Unsolvable) {
+      res.provedOptimal = true;
+      res.status = SearchStatus::Solved;
+      return res;
+    }
+    return stopped(st);
+  }
+}
+
+SearchResult runSingle(const Task& task, const SearchOptions& opt) {
+  SearchResult res;
+  res.planner = opt.planner;
+  std::unique_ptr<Heuristic> h;
+  std::unique_ptr<Engine> engine;
+  const std::string& p = opt.planner;
+  if (p == "gbfs") {
+    h = makeHeuristic("ff", task, task.unitCost ? CostType::Unit : CostType::PlusOne);
+    engine = std::make_unique<LazyGbfs>(task, *h, opt.costBound);
+  } else if (p == "eager-gbfs") {
+    h = makeHeuristic("ff", task, task.unitCost ? CostType::Unit : CostType::PlusOne);
+    EagerSearch::Config cfg;
+    cfg.weightG = 0;
+    cfg.usePreferred = true;
+    cfg.goalTestAtGeneration = true;
+    engine = std::make_unique<EagerSearch>(task, *h, cfg, opt.costBound);
+  } else {
+    std::string hname = p == "astar" ? optimalHeuristicName(task)
+                        : p == "astar-hmax" ? "hmax"
+                                            : "blind";
+    h = makeHeuristic(hname, task);
+    EagerSearch::Config cfg;
+    cfg.pruneWithH = true;
+    engine = std::make_unique<EagerSearch>(task, *h, cfg, opt.costBound);
+  }
+  res.heuristic = h->name();
+  res.status = drive(*engine, opt, p, res.stats);
+  if (res.status == SearchStatus::Solved) {
+    res.plan = engine->plan;
+    res.provedOptimal = h->admissible() && p != "gbfs" && p != "eager-gbfs";
+    if (opt.onPlan) opt.onPlan(*res.plan);
+  }
+  return res;
+}
+
+}  // namespace
+
+SearchResult solve(const Task& task, const SearchOptions& options) {
+  const auto t0 = Clock::now();
+  SearchResult res;
+  try {
+    if (!isKnownPlanner(options.planner)) {
+      res.status = SearchStatus::Unsolvable;
+      res.planner = options.planner;
+      return res;
+    }
+    if (task.goalImpossible) {
+      res.status = SearchStatus::Unsolvable;
+      res.planner = options.planner;
+    } else if (options.planner == "anytime") {
+      res = runAnytime(task, options);
+    } else {
+      res = runSingle(task, options);
+    }
+  } catch (const std::bad_alloc&) {
+    res = SearchResult{};
+    res.planner = options.planner;
+    res.status = SearchStatus::MemoryLimit;
+  }
+  res.stats.seconds = since(t0);
+  return res;
+}
+
+}  // namespace tasp::symbolic
