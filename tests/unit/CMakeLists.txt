@@ -8,3 +8,7 @@ function(tasp_unit_test name)
 endfunction()
 
 tasp_unit_test(validate_test SOURCES validate_test.cpp LIBS tasp::validate tasp::pddl)
+tasp_unit_test(pddl_bad_corpus_test SOURCES pddl_bad_corpus_test.cpp LIBS tasp::pddl)
+tasp_unit_test(pddl_parser_test SOURCES pddl_parser_test.cpp LIBS tasp::pddl)
+tasp_unit_test(grounding_test SOURCES grounding_test.cpp LIBS tasp::grounding tasp::pddl)
+tasp_unit_test(search_test SOURCES search_test.cpp LIBS tasp::symbolic tasp::grounding tasp::pddl)

@@ -121,6 +121,7 @@ class Grounder {
     buildSymbols();
     for (const auto& a : d_.actions) schemas_.push_back(normaliseAction(a));
     if (out_.diagnostics.hasErrors()) return;
+    if (stopped()) return;
     reachability();
     if (stopped()) return;
     buildTask();
@@ -290,49 +291,46 @@ class Grounder {
     c.kids = std::move(flat);
   }
 
+  // Flattens an effect into items: all atoms under the same quantifiers and
+  // conditions share one item (`ctx`).
   void effects(Schema& s, const pddl::Effect& e, VarScope& scope, std::vector<std::uint32_t>& vars,
-               std::vector<Cond>& conds) {
+               std::vector<Cond>& conds, EffectItem& ctx) {
     using K = pddl::EffectKind;
     switch (e.kind) {
       case K::And:
-        for (const auto& c : e.children) effects(s, c, scope, vars, conds);
+        for (const auto& c : e.children) effects(s, c, scope, vars, conds, ctx);
         return;
-      case K::Add:
-      case K::Delete: {
-        EffectItem item;
-        item.forallVars = vars;
-        if (conds.empty()) {
-          item.condition.kind = Cond::True;
-        } else if (conds.size() == 1) {
-          item.condition = conds[0];
-        } else {
-          item.condition.kind = Cond::And;
-          item.condition.kids = conds;
-        }
-        (e.kind == K::Add ? item.adds : item.dels).push_back(vatom(e.atom, scope));
-        addEffectItem(s, std::move(item));
-        return;
-      }
-      case K::Forall: {
+      case K::Add: ctx.adds.push_back(vatom(e.atom, scope)); return;
+      case K::Delete: ctx.dels.push_back(vatom(e.atom, scope)); return;
+      case K::Forall:
+      case K::When: {
         const std::size_t mark = scope.names.size();
         const std::size_t vmark = vars.size();
-        for (const auto& v : e.vars) vars.push_back(newVar(s, v, scope));
-        effects(s, e.children[0], scope, vars, conds);
-        vars.resize(vmark);
-        scope.names.resize(mark);
-        return;
-      }
-      case K::When: {
-        conds.push_back(cond(s, e.condition, scope, false));
-        for (const auto& c : e.children) {
-          if (containsCost(c)) {
-            out_.diagnostics.error(d_.file, c.range,
+        if (e.kind == K::Forall) {
+          for (const auto& v : e.vars) vars.push_back(newVar(s, v, scope));
+        } else {
+          conds.push_back(cond(s, e.condition, scope, false));
+          if (containsCost(e.children[0])) {
+            out_.diagnostics.error(d_.file, e.range,
                                    "conditional action costs (`increase` inside `when`) are "
                                    "not supported");
           }
-          effects(s, c, scope, vars, conds);
         }
-        conds.pop_back();
+        EffectItem inner;
+        inner.forallVars = vars;
+        if (conds.empty()) {
+          inner.condition.kind = Cond::True;
+        } else if (conds.size() == 1) {
+          inner.condition = conds[0];
+        } else {
+          inner.condition.kind = Cond::And;
+          inner.condition.kids = conds;
+        }
+        effects(s, e.children[0], scope, vars, conds, inner);
+        if (!inner.adds.empty() || !inner.dels.empty()) addEffectItem(s, std::move(inner));
+        if (e.kind == K::When) conds.pop_back();
+        vars.resize(vmark);
+        scope.names.resize(mark);
         return;
       }
       case K::IncreaseCost: {
@@ -390,7 +388,9 @@ class Grounder {
     flattenTop(s, s.pre);
     std::vector<std::uint32_t> vars;
     std::vector<Cond> conds;
-    effects(s, a.effect, scope, vars, conds);
+    EffectItem top;
+    effects(s, a.effect, scope, vars, conds, top);
+    if (!top.adds.empty() || !top.dels.empty()) addEffectItem(s, std::move(top));
     return s;
   }
 
@@ -451,7 +451,7 @@ class Grounder {
   }
 
   bool stopped() {
-    if (++pollCounter_ % 1024 != 0) return out_.stopped != StopReason::None;
+    if (pollCounter_++ % 1024 != 0) return out_.stopped != StopReason::None;
     if (out_.stopped == StopReason::None) out_.stopped = budget_.exhausted();
     return out_.stopped != StopReason::None;
   }
@@ -603,7 +603,7 @@ class Grounder {
         for (const auto& k : c.kids) {
           if (relaxedPossible(k, b, s)) return true;
         }
-        return c.kids.empty() ? false : false;
+        return false;
       case Cond::Forall:
       case Cond::Exists: return true;
     }
@@ -1063,7 +1063,9 @@ GroundingResult ground(const pddl::Domain& domain, const pddl::Problem& problem,
     out.task.reset();
     out.diagnostics.error(problem.file, {}, "out of memory while grounding");
   }
-  if (out.stopped != StopReason::None) out.task.reset();
+  // A task with grounding errors (missing cost values, ...) would be a
+  // silent misreading: none is returned.
+  if (out.stopped != StopReason::None || out.diagnostics.hasErrors()) out.task.reset();
   return out;
 }
 

@@ -47,6 +47,7 @@ class Reader {
       if (at_ >= text_.size()) break;
       const unsigned char c = static_cast<unsigned char>(text_[at_]);
       const SourcePos start = pos();
+      if (c != ')') noteIndentation(start);
       if (c == '(') {
         advance();
         if (stack_.size() >= kMaxNesting || skipDepth_ > 0) {
@@ -62,6 +63,7 @@ class Reader {
         list.isList = true;
         list.range.begin = start;
         stack_.push_back(std::move(list));
+        openIndent_.push_back(lineIndent_);
       } else if (c == ')') {
         advance();
         if (skipDepth_ > 0) {
@@ -74,6 +76,7 @@ class Reader {
         }
         SExpr done = std::move(stack_.back());
         stack_.pop_back();
+        openIndent_.pop_back();
         done.range.end = pos();
         attach(top, std::move(done));
       } else if (isNameChar(c)) {
@@ -115,15 +118,23 @@ class Reader {
       }
     }
     if (!stack_.empty() && !errors_.full()) {
-      // The innermost unclosed list is where the missing ')' belongs: every
-      // list opened after it was closed.
-      const SExpr& innermost = stack_.back();
-      std::string msg = "unbalanced parenthesis: '(' opened at " +
-                        posText(innermost.range.begin) + " is never closed";
-      if (stack_.size() > 1) {
+      // Where does the missing ')' belong? When a list holds a later line
+      // indented no deeper than the line that opened it, the writer thought
+      // that list closed: report it. Otherwise the innermost unclosed list,
+      // since every list opened after it was closed.
+      SourcePos culprit = stack_.back().range.begin;
+      std::string why;
+      if (!suspicious_.empty()) {
+        culprit = suspicious_.front().first;
+        why = " (line " + std::to_string(suspicious_.front().second) +
+              " is indented as if it were)";
+      }
+      std::string msg = "unbalanced parenthesis: '(' opened at " + posText(culprit) +
+                        " is never closed" + why;
+      if (stack_.size() > 1 && why.empty()) {
         msg += " (" + std::to_string(stack_.size()) + " lists are open at the end of the file)";
       }
-      errors_.error({innermost.range.begin, innermost.range.begin}, msg);
+      errors_.error({culprit, culprit}, msg);
     }
     // Close what is still open so the builders can report more.
     while (!stack_.empty()) {
@@ -141,6 +152,21 @@ class Reader {
       top.push_back(std::move(e));
     } else {
       stack_.back().items.push_back(std::move(e));
+    }
+  }
+
+  // Called at the start of every token except ')'.
+  void noteIndentation(SourcePos start) {
+    if (start.line == tokenLine_) return;  // not the first token on its line
+    tokenLine_ = start.line;
+    lineIndent_ = start.col;
+    if (stack_.empty() || skipDepth_ > 0) return;
+    const SExpr& parent = stack_.back();
+    if (parent.range.begin.line != start.line && lineIndent_ <= openIndent_.back() &&
+        suspicious_.size() < 16) {
+      if (suspicious_.empty() || suspicious_.back().first != parent.range.begin) {
+        suspicious_.emplace_back(parent.range.begin, start.line);
+      }
     }
   }
 
@@ -175,6 +201,11 @@ class Reader {
   std::uint32_t line_ = 1;
   std::uint32_t col_ = 1;
   std::vector<SExpr> stack_;
+  std::vector<std::uint32_t> openIndent_;  // indentation of the line each open list began on
+  std::uint32_t tokenLine_ = 0;            // line of the last token that started a line
+  std::uint32_t lineIndent_ = 1;           // column of that token
+  // Lists holding a line indented no deeper than their own (list start, line).
+  std::vector<std::pair<SourcePos, std::uint32_t>> suspicious_;
   std::size_t skipDepth_ = 0;
 };
 

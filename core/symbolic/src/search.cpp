@@ -339,16 +339,9 @@ SearchStatus drive(Engine& engine, const SearchOptions& opt, const std::string& 
   SearchStatus status = SearchStatus::Unsolvable;
   std::uint64_t steps = 0;
   for (;;) {
-    const Step r = engine.step();
-    if (r == Step::Solved) {
-      status = SearchStatus::Solved;
-      break;
-    }
-    if (r == Step::Exhausted) {
-      status = SearchStatus::Unsolvable;
-      break;
-    }
-    if ((++steps & 63) == 0) {
+    // The budget is polled before the first step too, so a run that starts
+    // cancelled or out of time stops at once.
+    if ((steps++ & 63) == 0) {
       const StopReason why = opt.budget.exhausted();
       if (why == StopReason::Cancelled) {
         status = SearchStatus::Cancelled;
@@ -370,6 +363,15 @@ SearchStatus drive(Engine& engine, const SearchOptions& opt, const std::string& 
                  {"best_h", static_cast<double>(engine.bestH())},
                  {"seconds", since(t0)}}});
       }
+    }
+    const Step r = engine.step();
+    if (r == Step::Solved) {
+      status = SearchStatus::Solved;
+      break;
+    }
+    if (r == Step::Exhausted) {
+      status = SearchStatus::Unsolvable;
+      break;
     }
   }
   total.expanded += engine.stats.expanded;

@@ -1,0 +1,6 @@
+; expect: 6:12: duplicate action `a` (first declared at 5:12)
+(define (domain d)
+  (:requirements :strips)
+  (:predicates (p))
+  (:action a :parameters () :precondition (p) :effect (not (p)))
+  (:action a :parameters () :precondition () :effect (p)))

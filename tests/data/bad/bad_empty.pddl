@@ -1,0 +1,1 @@
+; expect: 1:1: expected `(define (domain NAME) ...)`, found an empty file

@@ -1,0 +1,6 @@
+; expect: 5:16: object `t1` of type `table` does not fit argument 2 of `on` (type `block`)
+(define (problem p) (:domain ok)
+  (:objects a b - block t1 - table)
+  (:init (clear a) (clear b)
+         (on a t1))
+  (:goal (on a b)))

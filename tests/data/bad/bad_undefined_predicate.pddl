@@ -1,0 +1,8 @@
+; expect: 7:32: undefined predicate `q`
+(define (domain d)
+  (:requirements :strips)
+  (:predicates (p ?x))
+  (:action a
+    :parameters (?x)
+    :precondition (and (p ?x) (q ?x))
+    :effect (not (p ?x))))

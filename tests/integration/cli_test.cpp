@@ -1,0 +1,152 @@
+// `tasp` as a user runs it: exit codes, stdout/stderr split, plan files,
+// cancellation by signal.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kTasp = TASP_CLI;
+const fs::path kData = TASP_TEST_DATA;
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CliRun run(const std::string& args) {
+  const fs::path dir = fs::temp_directory_path();
+  const std::string tag = std::to_string(::getpid());
+  const fs::path out = dir / ("tasp-cli-" + tag + ".out"), err = dir / ("tasp-cli-" + tag + ".err");
+  const std::string cmd = kTasp + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+std::string ipc(const std::string& domain, const std::string& file) {
+  return (kData / "ipc" / domain / file).string();
+}
+
+TEST(Cli, SolvePrintsAnIpcPlanAndASummary) {
+  const CliRun r = run("solve " + ipc("blocks", "domain.pddl") + " " + ipc("blocks", "p01-probBLOCKS-4-0.pddl"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("(", 0), 0U) << r.out;
+  EXPECT_NE(r.out.find("; cost = "), std::string::npos);
+  EXPECT_NE(r.err.find("tasp: status=solved"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("expanded="), std::string::npos);
+  EXPECT_EQ(r.out.find("status="), std::string::npos);  // summaries never on stdout
+}
+
+TEST(Cli, OptimalPlanFileValidatesWithTheBaselineCost) {
+  const fs::path plan = fs::temp_directory_path() / ("tasp-plan-" + std::to_string(::getpid()));
+  const std::string d = ipc("blocks", "domain.pddl"), p = ipc("blocks", "p01-probBLOCKS-4-0.pddl");
+  const CliRun s = run("solve --planner astar --plan-file " + plan.string() + " " + d + " " + p);
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_EQ(slurp(plan), s.out);
+  const CliRun v = run("validate " + d + " " + p + " " + plan.string());
+  EXPECT_EQ(v.code, 0) << v.out << v.err;
+  EXPECT_EQ(v.out, "valid: 6 steps, cost 6\n");  // fd-astar-lmcut: cost 6
+  fs::remove(plan);
+}
+
+TEST(Cli, ValidateReportsTheFirstFailingStep) {
+  const fs::path plan = fs::temp_directory_path() / ("tasp-bad-plan-" + std::to_string(::getpid()));
+  std::ofstream(plan) << "(pick-up a)\n(pick-up b)\n";
+  const CliRun v = run("validate " + ipc("blocks", "domain.pddl") + " " +
+                    ipc("blocks", "p01-probBLOCKS-4-0.pddl") + " " + plan.string());
+  EXPECT_EQ(v.code, 11);
+  EXPECT_EQ(v.out.rfind("invalid: step 2 (pick-up b): precondition not satisfied", 0), 0U) << v.out;
+  fs::remove(plan);
+}
+
+TEST(Cli, ExitCodesForInputErrorsAndUsage) {
+  const CliRun bad = run("check " + (kData / "bad" / "bad_arity.pddl").string());
+  EXPECT_EQ(bad.code, 31);
+  EXPECT_NE(bad.err.find("bad_arity.pddl:7:19: error: wrong number of arguments"), std::string::npos)
+      << bad.err;
+  EXPECT_TRUE(bad.out.empty());
+  const CliRun missing = run("solve /nonexistent/d.pddl /nonexistent/p.pddl");
+  EXPECT_EQ(missing.code, 31);
+  EXPECT_NE(missing.err.find("/nonexistent/d.pddl: error: cannot open file"), std::string::npos)
+      << missing.err;
+  EXPECT_EQ(run("solve").code, 30);
+  EXPECT_EQ(run("frobnicate").code, 30);
+  EXPECT_EQ(run("solve --planner nope a b").code, 30);
+  const CliRun numeric = run("check " + ipc("zenotravel-numeric", "domain.pddl"));
+  EXPECT_EQ(numeric.code, 31);
+  EXPECT_NE(numeric.err.find("numeric effect"), std::string::npos) << numeric.err;
+}
+
+TEST(Cli, CheckIsCleanOnAGoodTaskAndHelpListsEveryCommand) {
+  const CliRun c = run("check " + ipc("gripper", "domain.pddl") + " " + ipc("gripper", "p01-prob01.pddl"));
+  EXPECT_EQ(c.code, 0) << c.err;
+  EXPECT_EQ(c.out.rfind("ok: domain gripper-strips", 0), 0U) << c.out;
+  const CliRun h = run("--help");
+  EXPECT_EQ(h.code, 0);
+  for (const char* word : {"solve", "validate", "check", "Exit codes", "31"}) {
+    EXPECT_NE(h.out.find(word), std::string::npos) << word;
+  }
+  for (const char* cmd : {"solve", "validate", "check"}) {
+    EXPECT_EQ(run(std::string(cmd) + " --help").code, 0) << cmd;
+  }
+}
+
+TEST(Cli, UnsolvableIsProved) {
+  const fs::path dir = fs::temp_directory_path();
+  const fs::path p = dir / ("tasp-unsolvable-" + std::to_string(::getpid()) + ".pddl");
+  std::ofstream(p) << "(define (problem loop) (:domain blocks) (:objects a b)\n"
+                      "(:init (ontable a) (ontable b) (clear a) (clear b) (handempty))\n"
+                      "(:goal (and (on a b) (on b a))))\n";
+  const CliRun r = run("solve " + ipc("blocks", "domain.pddl") + " " + p.string());
+  EXPECT_EQ(r.code, 10) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  fs::remove(p);
+}
+
+TEST(Cli, SigintCancelsARunningSearch) {
+  // Blind A* on a 17-block problem runs for minutes; interrupt it.
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    ::dup2(devnull, 1);
+    ::dup2(devnull, 2);
+    const std::string d = ipc("blocks", "domain.pddl"), p = ipc("blocks", "p10-probBLOCKS-17-0.pddl");
+    ::execl(kTasp.c_str(), "tasp", "solve", "--planner", "astar-blind", d.c_str(), p.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 22);
+}
+
+}  // namespace

@@ -1,0 +1,182 @@
+// core/symbolic: heuristics and searches on small tasks with known answers.
+
+#include <gtest/gtest.h>
+
+#include "tasp/symbolic/heuristics.hpp"
+#include "tasp/symbolic/search.hpp"
+#include "tasp/symbolic/state.hpp"
+#include "test_tasks.hpp"
+
+namespace {
+
+using namespace tasp::symbolic;
+using tasp::testing::groundText;
+
+StateBuffer initialState(const Task& t) {
+  StateBuffer s(t.numFacts());
+  for (FactId f : t.init) s.set(f);
+  return s;
+}
+
+// Replays a plan on the grounded task (the CLI tests use the independent
+// validator; here we check the search's own bookkeeping).
+bool reachesGoal(const Task& t, const Plan& p) {
+  SuccessorGenerator gen(t);
+  StateBuffer s = initialState(t), next(t.numFacts());
+  for (OpId op : p.ops) {
+    if (!gen.isApplicable(s.view(), op)) return false;
+    gen.apply(s.view(), op, next);
+    s = next;
+  }
+  return isGoal(t, s.view());
+}
+
+TEST(Heuristics, ValuesOnTheSussmanAnomaly) {
+  const Task t = groundText(tasp::testing::kBlocks, tasp::testing::kSussman);
+  StateBuffer s = initialState(t);
+  auto hmax = makeHeuristic("hmax", t);
+  auto lmcut = makeHeuristic("lmcut", t);
+  auto ff = makeHeuristic("ff", t);
+  auto blind = makeHeuristic("blind", t);
+  std::vector<OpId> preferred;
+  const Cost hm = hmax->evaluate(s.view(), nullptr);
+  const Cost lm = lmcut->evaluate(s.view(), nullptr);
+  const Cost hf = ff->evaluate(s.view(), &preferred);
+  // Optimal cost is 6: admissible estimates stay at or below it, LM-cut
+  // dominates h^max, and FF suggests applicable operators only.
+  EXPECT_GT(hm, 0);
+  EXPECT_LE(hm, lm);
+  EXPECT_LE(lm, 6);
+  EXPECT_GE(hf, lm);
+  EXPECT_EQ(blind->evaluate(s.view(), nullptr), 1);
+  ASSERT_FALSE(preferred.empty());
+  SuccessorGenerator gen(t);
+  for (OpId op : preferred) EXPECT_TRUE(gen.isApplicable(s.view(), op)) << t.ops[op].name;
+  EXPECT_EQ(t.ops[preferred[0]].name, "(unstack c a)");
+}
+
+TEST(Heuristics, LmCutRefusesConditionalEffects) {
+  Task t;
+  t.factNames = {"(a)", "(b)"};
+  Operator o;
+  o.name = "(o)";
+  o.conditional.push_back({{0}, {}, {1}, {}});
+  t.ops.push_back(o);
+  EXPECT_EQ(makeHeuristic("lmcut", t), nullptr);
+  EXPECT_NE(makeHeuristic("hmax", t), nullptr);
+}
+
+TEST(Heuristics, DeadEndWhenGoalIsRelaxedUnreachable) {
+  Task t;
+  t.factNames = {"(a)", "(b)", "(c)"};
+  t.init = {0};
+  t.goalPos = {2};
+  Operator o;
+  o.name = "(o)";
+  o.prePos = {1};
+  o.add = {2};
+  t.ops.push_back(o);
+  StateBuffer s = initialState(t);
+  for (const char* h : {"hmax", "hadd", "ff", "lmcut"}) {
+    EXPECT_EQ(makeHeuristic(h, t)->evaluate(s.view(), nullptr), kDeadEnd) << h;
+  }
+}
+
+class EveryPlanner : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryPlanner, SolvesSussmanWithAValidPlan) {
+  const Task t = groundText(tasp::testing::kBlocks, tasp::testing::kSussman);
+  SearchOptions o;
+  o.planner = GetParam();
+  int plansReported = 0;
+  Cost last = 1 << 30;
+  o.onPlan = [&](const Plan& p) {
+    ++plansReported;
+    EXPECT_LT(p.cost, last);  // anytime: strictly better each time
+    last = p.cost;
+  };
+  const SearchResult r = solve(t, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  ASSERT_TRUE(r.plan);
+  EXPECT_TRUE(reachesGoal(t, *r.plan));
+  EXPECT_GE(plansReported, 1);
+  EXPECT_GT(r.stats.expanded, 0U);
+  if (GetParam().rfind("astar", 0) == 0 || GetParam() == "anytime") {
+    EXPECT_EQ(r.plan->cost, 6);
+    EXPECT_TRUE(r.provedOptimal);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Search, EveryPlanner, ::testing::ValuesIn(plannerNames()),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (auto& c : n) c = c == '-' ? '_' : c;
+                           return n;
+                         });
+
+TEST(Search, ProvesUnsolvability) {
+  // Two blocks, goal a on b and b on a: impossible, finite state space.
+  const char* p = R"((define (problem loop) (:domain blocks) (:objects a b)
+    (:init (ontable a) (ontable b) (clear a) (clear b) (handempty))
+    (:goal (and (on a b) (on b a)))))";
+  const Task t = groundText(tasp::testing::kBlocks, p);
+  for (const auto& planner : plannerNames()) {
+    SearchOptions o;
+    o.planner = planner;
+    EXPECT_EQ(solve(t, o).status, SearchStatus::Unsolvable) << planner;
+  }
+}
+
+TEST(Search, OptimalPlanWithActionCosts) {
+  // Direct road costs 10; the detour a-b-c costs 2 + 3.
+  const char* d = R"((define (domain roads) (:requirements :typing :action-costs)
+    (:types n) (:predicates (at ?x - n) (road ?a ?b - n))
+    (:functions (total-cost) - number (len ?a ?b - n) - number)
+    (:action go :parameters (?a ?b - n) :precondition (and (at ?a) (road ?a ?b))
+      :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (len ?a ?b))))))";
+  const char* p = R"((define (problem r) (:domain roads) (:objects a b c - n)
+    (:init (at a) (road a c) (road a b) (road b c) (= (len a c) 10) (= (len a b) 2) (= (len b c) 3))
+    (:goal (at c)) (:metric minimize (total-cost))))";
+  const Task t = groundText(d, p);
+  for (const char* planner : {"astar", "astar-hmax", "astar-blind", "anytime"}) {
+    SearchOptions o;
+    o.planner = planner;
+    const SearchResult r = solve(t, o);
+    ASSERT_TRUE(r.plan) << planner;
+    EXPECT_EQ(r.plan->cost, 5) << planner;
+    EXPECT_EQ(formatPlan(t, *r.plan), "(go a b)\n(go b c)\n; cost = 5 (general cost)\n");
+  }
+}
+
+TEST(Search, CancelledAndTimedOutRunsReportSo) {
+  const Task t = groundText(tasp::testing::kBlocks, tasp::testing::kSussman);
+  tasp::StopSource stop;
+  stop.requestStop();
+  SearchOptions o;
+  o.planner = "astar-blind";
+  o.budget = tasp::Budget().withToken(stop.token());
+  // The budget is polled before the first step.
+  EXPECT_EQ(solve(t, o).status, SearchStatus::Cancelled);
+  o.budget = tasp::Budget::seconds(0);
+  EXPECT_EQ(solve(t, o).status, SearchStatus::TimeLimit);
+}
+
+TEST(Search, ConditionalEffectsAreAppliedOnThePreState) {
+  // A switch toggles: when on -> off, when off -> on. Goal: on, starting off.
+  Task t;
+  t.factNames = {"(on)"};
+  Operator o;
+  o.name = "(toggle)";
+  o.conditional.push_back({{0}, {}, {}, {0}});
+  o.conditional.push_back({{}, {0}, {0}, {}});
+  t.ops.push_back(o);
+  t.goalPos = {0};
+  SearchOptions so;
+  so.planner = "astar";  // falls back to h^max: conditional effects
+  const SearchResult r = solve(t, so);
+  ASSERT_TRUE(r.plan);
+  EXPECT_EQ(r.plan->ops.size(), 1U);
+  EXPECT_EQ(r.heuristic, "hmax");
+}
+
+}  // namespace
