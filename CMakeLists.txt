@@ -39,12 +39,21 @@ endif()
 
 include(cmake/TaspModule.cmake)
 
+if(TASP_BUILD_FUZZERS)
+  # The libraries the fuzzers link are instrumented for coverage too.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(app)
 
 if(TASP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(TASP_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Fails the build when a core module includes a module it must not

@@ -4,3 +4,13 @@ target_compile_definitions(cli_test PRIVATE TASP_CLI="$<TARGET_FILE:tasp>"
                                             TASP_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
 add_dependencies(cli_test tasp)
 gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 60)
+
+# The IPC sweep runs in optimised builds only: under ASan/UBSan it would take
+# most of the CI budget. CI runs it in the release configuration.
+if(NOT TASP_SANITIZE)
+  add_executable(ipc_test ipc_test.cpp)
+  target_link_libraries(ipc_test PRIVATE tasp_build_flags tasp::grounding tasp::validate
+                        tasp::symbolic tasp::pddl GTest::gtest_main)
+  target_compile_definitions(ipc_test PRIVATE TASP_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
+  gtest_discover_tests(ipc_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ipc)
+endif()

@@ -45,7 +45,7 @@ class Checker {
         error(f, p.name.range, "duplicate predicate " + quoted(p.name.text) +
                                    " (first declared at " + posText(it->second.range.begin) + ")");
       }
-      if (report) checkParams(f, p.params);
+      if (report) checkParams(f, p.params, false);
     }
     for (const auto& fn : domain_.functions) {
       auto [it, fresh] = functions_.try_emplace(fn.name.text, Signature{fn.params, fn.name.range});
@@ -53,7 +53,7 @@ class Checker {
         error(f, fn.name.range, "duplicate function " + quoted(fn.name.text) +
                                     " (first declared at " + posText(it->second.range.begin) + ")");
       }
-      if (report) checkParams(f, fn.params);
+      if (report) checkParams(f, fn.params, false);
     }
   }
 
@@ -132,14 +132,19 @@ class Checker {
     }
   }
 
-  void checkParams(const std::string& f, const std::vector<TypedName>& params) {
+  // In predicate and function declarations parameter names are mere
+  // placeholders (IPC logistics declares `(in ?obj ?obj)`): a repeat is a
+  // warning there and an error where variables are bound.
+  void checkParams(const std::string& f, const std::vector<TypedName>& params,
+                   bool binding = true) {
     std::unordered_map<std::string, SourceRange> seen;
     for (const auto& p : params) {
       checkTypes(f, p.types);
       auto [it, fresh] = seen.try_emplace(p.name.text, p.name.range);
       if (!fresh) {
-        error(f, p.name.range, "duplicate parameter " + quoted(p.name.text) + " (first at " +
-                                   posText(it->second.begin) + ")");
+        diags_.report(binding ? Severity::Error : Severity::Warning, f, p.name.range,
+                      "duplicate parameter " + quoted(p.name.text) + " (first at " +
+                          posText(it->second.begin) + ")");
       }
     }
   }

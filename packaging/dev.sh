@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# One entry point for the two README set-up commands.
+#   packaging/dev.sh run   install what is missing, build (release), run the main job
+#   packaging/dev.sh test  install what is missing, build and run every test suite
+# Runs from any directory; builds land in build/<preset>.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+
+"$root/packaging/install-deps.sh"
+
+case "${1:-}" in
+  run)
+    cmake --preset release > /dev/null
+    cmake --build --preset release
+    # Main job, until the studio exists: plan a shipped example and check the
+    # plan with the independent validator.
+    demo="$root/projects/classical/blocks"
+    build/release/app/cli/tasp solve "$demo/domain.pddl" "$demo/problem.pddl" \
+      --plan-file build/release/blocks.plan
+    build/release/app/cli/tasp validate "$demo/domain.pddl" "$demo/problem.pddl" \
+      build/release/blocks.plan
+    ;;
+  test)
+    # 1. Formatting and the module dependency check (also part of every build).
+    if command -v clang-format > /dev/null; then
+      git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror
+    fi
+    # 2. Debug + ASan/UBSan, -Werror: unit tests, hostile input, CLI.
+    cmake --preset ci-asan > /dev/null
+    cmake --build --preset ci-asan
+    ctest --preset ci-asan
+    # 3. Release, -Werror: the same suites plus the IPC sweep (solve, validate,
+    #    optimal costs against Fast Downward's).
+    cmake --preset ci-release > /dev/null
+    cmake --build --preset ci-release
+    ctest --preset ci-release
+    # 4. libFuzzer on the PDDL and plan parsers, briefly.
+    cmake --preset fuzz > /dev/null
+    cmake --build --preset fuzz
+    for target in pddl_fuzz plan_fuzz; do
+      corpus=$(mktemp -d)
+      cp tests/data/bad/*.pddl tests/data/ipc/blocks/*.pddl tests/data/ipc/miconic-simpleadl/domain.pddl "$corpus"/
+      build/fuzz/tests/fuzz/$target -max_total_time="${TASP_FUZZ_SECONDS:-60}" -max_len=20000 \
+        -rss_limit_mb=2048 -print_final_stats=1 "$corpus" 2>&1 | tail -12
+      rm -rf "$corpus"
+    done
+    echo "dev.sh: all suites passed"
+    ;;
+  *)
+    sed -n '2,5p' "$0"
+    exit 30
+    ;;
+esac

@@ -1,0 +1,6 @@
+foreach(target pddl_fuzz plan_fuzz)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE tasp::pddl tasp::validate)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()

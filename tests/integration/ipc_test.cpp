@@ -1,0 +1,169 @@
+// Every staged IPC problem: parse, ground, solve with the satisficing default,
+// and confirm the plan with the independent validator (core/validate replays
+// it on the parsed task, sharing nothing with the grounder or the search).
+// Where Fast Downward's A*/LM-cut solved a problem with few expansions
+// (baseline.csv), our A* must find a plan of exactly that cost.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "tasp/grounding/grounder.hpp"
+#include "tasp/pddl/load.hpp"
+#include "tasp/symbolic/search.hpp"
+#include "tasp/validate/plan_file.hpp"
+#include "tasp/validate/validator.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kIpc = fs::path(TASP_TEST_DATA) / "ipc";
+
+struct Case {
+  std::string domain, problem;
+};
+
+// Numeric zenotravel is rejected by design (its own test below).
+std::vector<Case> allProblems() {
+  std::vector<Case> out;
+  for (const auto& d : fs::directory_iterator(kIpc)) {
+    if (!d.is_directory() || d.path().filename() == "zenotravel-numeric") continue;
+    for (const auto& p : fs::directory_iterator(d.path())) {
+      const std::string name = p.path().filename().string();
+      if (name != "domain.pddl" && p.path().extension() == ".pddl") {
+        out.push_back({d.path().filename().string(), name});
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const Case& a, const Case& b) {
+    return std::tie(a.domain, a.problem) < std::tie(b.domain, b.problem);
+  });
+  return out;
+}
+
+struct Baseline {
+  bool solved = false;
+  long cost = 0;
+  long expansions = 0;
+};
+
+// fd-astar-lmcut rows of baseline.csv: domain,problem,planner,solved,plan_cost,time_s,expansions,val_ok
+std::map<std::pair<std::string, std::string>, Baseline> optimalBaseline() {
+  std::map<std::pair<std::string, std::string>, Baseline> out;
+  std::ifstream in(kIpc / "baseline.csv");
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    if (f.size() < 7 || f[2] != "fd-astar-lmcut" || f[3] != "1") continue;
+    out[{f[0], f[1]}] = Baseline{true, std::stol(f[4]), std::stol(f[6])};
+  }
+  return out;
+}
+
+struct Loaded {
+  tasp::pddl::LoadedTask task;
+  tasp::symbolic::Task grounded;
+};
+
+Loaded loadAndGround(const Case& c) {
+  Loaded l;
+  l.task = tasp::pddl::loadTask((kIpc / c.domain / "domain.pddl").string(),
+                                (kIpc / c.domain / c.problem).string());
+  EXPECT_TRUE(l.task.ok()) << l.task.diagnostics.formatAll();
+  if (!l.task.ok()) return l;
+  auto g = tasp::grounding::ground(*l.task.domain, *l.task.problem);
+  EXPECT_TRUE(g.task) << g.diagnostics.formatAll();
+  if (g.task) l.grounded = std::move(*g.task);
+  return l;
+}
+
+// Validates through the plan file format, as `tasp validate` would.
+tasp::validate::ValidationResult validateFound(const Loaded& l, const tasp::symbolic::Plan& plan) {
+  const std::string text = tasp::symbolic::formatPlan(l.grounded, plan);
+  tasp::Diagnostics diags;
+  auto parsed = tasp::validate::parsePlan(text, "plan", diags);
+  EXPECT_TRUE(parsed) << diags.formatAll();
+  if (!parsed) return {};
+  return tasp::validate::validatePlan(*l.task.domain, *l.task.problem, *parsed);
+}
+
+std::string caseName(const ::testing::TestParamInfo<Case>& info) {
+  std::string n = info.param.domain + "_" + fs::path(info.param.problem).stem().string();
+  for (auto& ch : n) {
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  }
+  return n;
+}
+
+class IpcSolve : public ::testing::TestWithParam<Case> {};
+
+TEST_P(IpcSolve, SatisficingPlanIsValid) {
+  const Loaded l = loadAndGround(GetParam());
+  ASSERT_FALSE(l.grounded.ops.empty());
+  tasp::symbolic::SearchOptions o;
+  o.planner = "gbfs";
+  const auto r = tasp::symbolic::solve(l.grounded, o);
+  ASSERT_EQ(r.status, tasp::symbolic::SearchStatus::Solved);
+  ASSERT_TRUE(r.plan);
+  const auto v = validateFound(l, *r.plan);
+  EXPECT_TRUE(v.valid) << v.reason;
+  EXPECT_EQ(static_cast<long>(v.cost), r.plan->cost);
+}
+
+INSTANTIATE_TEST_SUITE_P(Ipc, IpcSolve, ::testing::ValuesIn(allProblems()), caseName);
+
+// Problems FD's A*/LM-cut solved within this many expansions: small enough
+// for CI, large enough to exercise every optimal domain.
+constexpr long kOptimalExpansionCap = 30000;
+
+std::vector<Case> optimalCases() {
+  std::vector<Case> out;
+  const auto base = optimalBaseline();
+  for (const auto& c : allProblems()) {
+    auto it = base.find({c.domain, c.problem});
+    if (it != base.end() && it->second.expansions <= kOptimalExpansionCap) out.push_back(c);
+  }
+  return out;
+}
+
+class IpcOptimal : public ::testing::TestWithParam<Case> {};
+
+TEST_P(IpcOptimal, AStarCostEqualsFastDownwardLmCut) {
+  const auto base = optimalBaseline().at({GetParam().domain, GetParam().problem});
+  const Loaded l = loadAndGround(GetParam());
+  tasp::symbolic::SearchOptions o;
+  o.planner = "astar";
+  const auto r = tasp::symbolic::solve(l.grounded, o);
+  ASSERT_EQ(r.status, tasp::symbolic::SearchStatus::Solved);
+  EXPECT_TRUE(r.provedOptimal);
+  EXPECT_EQ(r.plan->cost, base.cost);
+  const auto v = validateFound(l, *r.plan);
+  EXPECT_TRUE(v.valid) << v.reason;
+  EXPECT_EQ(static_cast<long>(v.cost), base.cost);
+}
+
+INSTANTIATE_TEST_SUITE_P(Ipc, IpcOptimal, ::testing::ValuesIn(optimalCases()), caseName);
+
+TEST(IpcSet, CoversTheStagedDomains) {
+  EXPECT_EQ(allProblems().size(), 140U);  // 14 supported domains x 10 problems
+  EXPECT_GE(optimalCases().size(), 50U);
+}
+
+TEST(IpcSet, NumericZenotravelIsRejectedNamingTheConstruct) {
+  auto t = tasp::pddl::loadTask((kIpc / "zenotravel-numeric" / "domain.pddl").string(),
+                                (kIpc / "zenotravel-numeric" / "p01-instance-1.pddl").string());
+  ASSERT_TRUE(t.diagnostics.hasErrors());
+  const std::string all = t.diagnostics.formatAll();
+  EXPECT_NE(all.find("numeric comparison `>=`"), std::string::npos) << all;
+  EXPECT_NE(all.find("numeric effect `decrease` on `fuel` is not supported"), std::string::npos) << all;
+  EXPECT_NE(all.find("this metric is not supported"), std::string::npos) << all;
+}
+
+}  // namespace
