@@ -22,7 +22,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 long peakMemoryKb() {
   rusage u{};
@@ -117,12 +119,10 @@ int runSolve(const SolveOptions& o, const StopToken& stop) {
                "parse_s=%.3f ground_s=%.3f search_s=%.3f total_s=%.3f peak_mem_kb=%ld\n",
                symbolic::toString(r.status), r.planner.c_str(), r.heuristic.c_str(),
                r.plan ? std::to_string(r.plan->cost).c_str() : "-", length,
-               r.provedOptimal ? "yes" : "no",
-               static_cast<unsigned long long>(r.stats.expanded),
+               r.provedOptimal ? "yes" : "no", static_cast<unsigned long long>(r.stats.expanded),
                static_cast<unsigned long long>(r.stats.generated),
-               static_cast<unsigned long long>(r.stats.evaluated), task.numFacts(),
-               task.ops.size(), parseSeconds, groundSeconds, r.stats.seconds, since(t0),
-               peakMemoryKb());
+               static_cast<unsigned long long>(r.stats.evaluated), task.numFacts(), task.ops.size(),
+               parseSeconds, groundSeconds, r.stats.seconds, since(t0), peakMemoryKb());
   if (planWriteFailed) {
     std::cerr << "tasp: error: cannot write plan file " << o.planFile << "\n";
     return kInputError;
@@ -146,7 +146,8 @@ int runValidate(const std::string& domain, const std::string& problem, const std
   if (text) parsed = validate::parsePlan(*text, plan, diags);
   printDiagnostics(diags);
   if (!parsed) return kInputError;
-  const validate::ValidationResult v = validate::validatePlan(*loaded.domain, *loaded.problem, *parsed);
+  const validate::ValidationResult v =
+      validate::validatePlan(*loaded.domain, *loaded.problem, *parsed);
   char cost[64];
   std::snprintf(cost, sizeof cost, "%g", v.cost);
   if (v.valid) {

@@ -46,9 +46,10 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
 
-  CLI::App app{"tasp: Task and Skill Planning, headless.\n"
-               "Classical PDDL planning, plan validation and diagnostics.",
-               "tasp"};
+  CLI::App app{
+      "tasp: Task and Skill Planning, headless.\n"
+      "Classical PDDL planning, plan validation and diagnostics.",
+      "tasp"};
   app.footer(kExitCodes);
   app.set_version_flag("--version", std::string("tasp ") + TASP_VERSION);
   app.require_subcommand(1);

@@ -1,9 +1,9 @@
 // `tasp` as a user runs it: exit codes, stdout/stderr split, plan files,
 // cancellation by signal.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -53,7 +53,8 @@ std::string ipc(const std::string& domain, const std::string& file) {
 }
 
 TEST(Cli, SolvePrintsAnIpcPlanAndASummary) {
-  const CliRun r = run("solve " + ipc("blocks", "domain.pddl") + " " + ipc("blocks", "p01-probBLOCKS-4-0.pddl"));
+  const CliRun r =
+      run("solve " + ipc("blocks", "domain.pddl") + " " + ipc("blocks", "p01-probBLOCKS-4-0.pddl"));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out.rfind("(", 0), 0U) << r.out;
   EXPECT_NE(r.out.find("; cost = "), std::string::npos);
@@ -78,7 +79,7 @@ TEST(Cli, ValidateReportsTheFirstFailingStep) {
   const fs::path plan = fs::temp_directory_path() / ("tasp-bad-plan-" + std::to_string(::getpid()));
   std::ofstream(plan) << "(pick-up a)\n(pick-up b)\n";
   const CliRun v = run("validate " + ipc("blocks", "domain.pddl") + " " +
-                    ipc("blocks", "p01-probBLOCKS-4-0.pddl") + " " + plan.string());
+                       ipc("blocks", "p01-probBLOCKS-4-0.pddl") + " " + plan.string());
   EXPECT_EQ(v.code, 11);
   EXPECT_EQ(v.out.rfind("invalid: step 2 (pick-up b): precondition not satisfied", 0), 0U) << v.out;
   fs::remove(plan);
@@ -87,7 +88,8 @@ TEST(Cli, ValidateReportsTheFirstFailingStep) {
 TEST(Cli, ExitCodesForInputErrorsAndUsage) {
   const CliRun bad = run("check " + (kData / "bad" / "bad_arity.pddl").string());
   EXPECT_EQ(bad.code, 31);
-  EXPECT_NE(bad.err.find("bad_arity.pddl:7:19: error: wrong number of arguments"), std::string::npos)
+  EXPECT_NE(bad.err.find("bad_arity.pddl:7:19: error: wrong number of arguments"),
+            std::string::npos)
       << bad.err;
   EXPECT_TRUE(bad.out.empty());
   const CliRun missing = run("solve /nonexistent/d.pddl /nonexistent/p.pddl");
@@ -103,7 +105,8 @@ TEST(Cli, ExitCodesForInputErrorsAndUsage) {
 }
 
 TEST(Cli, CheckIsCleanOnAGoodTaskAndHelpListsEveryCommand) {
-  const CliRun c = run("check " + ipc("gripper", "domain.pddl") + " " + ipc("gripper", "p01-prob01.pddl"));
+  const CliRun c =
+      run("check " + ipc("gripper", "domain.pddl") + " " + ipc("gripper", "p01-prob01.pddl"));
   EXPECT_EQ(c.code, 0) << c.err;
   EXPECT_EQ(c.out.rfind("ok: domain gripper-strips", 0), 0U) << c.out;
   const CliRun h = run("--help");
@@ -136,7 +139,8 @@ TEST(Cli, SigintCancelsARunningSearch) {
     const int devnull = ::open("/dev/null", O_WRONLY);
     ::dup2(devnull, 1);
     ::dup2(devnull, 2);
-    const std::string d = ipc("blocks", "domain.pddl"), p = ipc("blocks", "p10-probBLOCKS-17-0.pddl");
+    const std::string d = ipc("blocks", "domain.pddl"),
+                      p = ipc("blocks", "p10-probBLOCKS-17-0.pddl");
     ::execl(kTasp.c_str(), "tasp", "solve", "--planner", "astar-blind", d.c_str(), p.c_str(),
             static_cast<char*>(nullptr));
     ::_exit(127);

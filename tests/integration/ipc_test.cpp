@@ -50,7 +50,8 @@ struct Baseline {
   long expansions = 0;
 };
 
-// fd-astar-lmcut rows of baseline.csv: domain,problem,planner,solved,plan_cost,time_s,expansions,val_ok
+// fd-astar-lmcut rows of baseline.csv:
+// domain,problem,planner,solved,plan_cost,time_s,expansions,val_ok
 std::map<std::pair<std::string, std::string>, Baseline> optimalBaseline() {
   std::map<std::pair<std::string, std::string>, Baseline> out;
   std::ifstream in(kIpc / "baseline.csv");
@@ -162,7 +163,8 @@ TEST(IpcSet, NumericZenotravelIsRejectedNamingTheConstruct) {
   ASSERT_TRUE(t.diagnostics.hasErrors());
   const std::string all = t.diagnostics.formatAll();
   EXPECT_NE(all.find("numeric comparison `>=`"), std::string::npos) << all;
-  EXPECT_NE(all.find("numeric effect `decrease` on `fuel` is not supported"), std::string::npos) << all;
+  EXPECT_NE(all.find("numeric effect `decrease` on `fuel` is not supported"), std::string::npos)
+      << all;
   EXPECT_NE(all.find("this metric is not supported"), std::string::npos) << all;
 }
 

@@ -46,13 +46,16 @@ TEST(Grounding, EqualityNegationAndConstants) {
     (:action move :parameters (?a ?b) :precondition (and (at ?a) (not (= ?a ?b)) (not (locked)))
       :effect (and (not (at ?a)) (at ?b)))
     (:action lock :parameters () :precondition (at home) :effect (locked))))";
-  const char* p = R"((define (problem e) (:domain eq) (:objects x y) (:init (at x)) (:goal (at home))))";
+  const char* p =
+      R"((define (problem e) (:domain eq) (:objects x y) (:init (at x)) (:goal (at home))))";
   const auto t = groundText(d, p);
   EXPECT_FALSE(hasOp(t, "(move x x)"));
   EXPECT_TRUE(hasOp(t, "(move x home)"));
   EXPECT_TRUE(hasOp(t, "(lock)"));
   for (const auto& o : t.ops) {
-    if (o.name.rfind("(move", 0) == 0) EXPECT_EQ(o.preNeg.size(), 1U) << o.name;
+    if (o.name.rfind("(move", 0) == 0) {
+      EXPECT_EQ(o.preNeg.size(), 1U) << o.name;
+    }
   }
 }
 
@@ -77,8 +80,8 @@ TEST(Grounding, DisjunctionOverFluentsKeepsEachBranch) {
     (:action go :parameters () :precondition (or (a) (b)) :effect (g))))";
   const char* p = R"((define (problem q) (:domain dis2) (:init (a)) (:goal (g))))";
   const auto t = groundText(d, p);
-  EXPECT_EQ(std::count_if(t.ops.begin(), t.ops.end(), [](const auto& o) { return o.name == "(go)"; }),
-            2);
+  EXPECT_EQ(
+      std::count_if(t.ops.begin(), t.ops.end(), [](const auto& o) { return o.name == "(go)"; }), 2);
 }
 
 TEST(Grounding, ExistentialBecomesAParameterAndForallExpands) {
@@ -97,7 +100,8 @@ TEST(Grounding, ExistentialBecomesAParameterAndForallExpands) {
   // instance, so it is dropped.
   EXPECT_FALSE(hasOp(t, "(finish)"));
   // check needs both boxes full: one operator with two positive preconditions.
-  const auto it = std::find_if(t.ops.begin(), t.ops.end(), [](const auto& o) { return o.name == "(check)"; });
+  const auto it =
+      std::find_if(t.ops.begin(), t.ops.end(), [](const auto& o) { return o.name == "(check)"; });
   ASSERT_NE(it, t.ops.end());
   EXPECT_EQ(it->prePos.size(), 2U);
 }
@@ -115,7 +119,8 @@ TEST(Grounding, ConditionalEffectsUnderForall) {
     (:init (lift-at f1) (at p1 f1)) (:goal (at p1 f2))))";
   const auto t = groundText(d, p);
   EXPECT_TRUE(t.hasConditionalEffects());
-  const auto it = std::find_if(t.ops.begin(), t.ops.end(), [](const auto& o) { return o.name == "(move f1 f2)"; });
+  const auto it = std::find_if(t.ops.begin(), t.ops.end(),
+                               [](const auto& o) { return o.name == "(move f1 f2)"; });
   ASSERT_NE(it, t.ops.end());
   // p2 is never in the lift (never at any floor): only p1's effect remains.
   ASSERT_EQ(it->conditional.size(), 1U);
@@ -135,8 +140,12 @@ TEST(Grounding, ActionCostsFromStaticFunctions) {
   const auto t = groundText(d, p);
   EXPECT_FALSE(t.unitCost);
   for (const auto& o : t.ops) {
-    if (o.name == "(go x y)") EXPECT_EQ(o.cost, 7);
-    if (o.name == "(go y x)") EXPECT_EQ(o.cost, 3);
+    if (o.name == "(go x y)") {
+      EXPECT_EQ(o.cost, 7);
+    }
+    if (o.name == "(go y x)") {
+      EXPECT_EQ(o.cost, 3);
+    }
   }
 }
 
@@ -169,7 +178,8 @@ TEST(Grounding, DisjunctiveGoalCompilesToAnArtificialGoalAction) {
     (:action mk-q :parameters () :precondition (r) :effect (q))))";
   const char* p = R"((define (problem s1) (:domain s) (:init (r)) (:goal (or (p) (q)))))";
   const auto t = groundText(d, p);
-  EXPECT_EQ(std::count_if(t.ops.begin(), t.ops.end(), [](const auto& o) { return o.artificial; }), 2);
+  EXPECT_EQ(std::count_if(t.ops.begin(), t.ops.end(), [](const auto& o) { return o.artificial; }),
+            2);
   ASSERT_EQ(t.goalPos.size(), 1U);
 }
 

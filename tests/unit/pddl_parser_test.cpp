@@ -43,7 +43,7 @@ TEST(PddlParser, BuildsTheDomainLowerCasedWithRanges) {
   ASSERT_EQ(d->constants.size(), 1U);
   EXPECT_EQ(d->constants[0].name.text, "hq");
   ASSERT_EQ(d->predicates.size(), 3U);
-  ASSERT_EQ(d->predicates[0].params[0].types.size(), 2U);  // either
+  ASSERT_EQ(d->predicates[0].params[0].types.size(), 2U);        // either
   EXPECT_EQ(d->predicates[2].params[0].types[0].text, "place");  // `?a ?b - place`
   ASSERT_EQ(d->actions.size(), 1U);
   const ActionDecl& a = d->actions[0];

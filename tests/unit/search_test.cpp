@@ -107,12 +107,14 @@ TEST_P(EveryPlanner, SolvesSussmanWithAValidPlan) {
   }
 }
 
+std::string plannerTestName(const ::testing::TestParamInfo<std::string>& param) {
+  std::string n = param.param;
+  for (auto& c : n) c = c == '-' ? '_' : c;
+  return n;
+}
+
 INSTANTIATE_TEST_SUITE_P(Search, EveryPlanner, ::testing::ValuesIn(plannerNames()),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (auto& c : n) c = c == '-' ? '_' : c;
-                           return n;
-                         });
+                         plannerTestName);
 
 TEST(Search, ProvesUnsolvability) {
   // Two blocks, goal a on b and b on a: impossible, finite state space.

@@ -5,8 +5,8 @@ namespace tasp {
 Budget Budget::seconds(double seconds, StopToken token) {
   Budget b;
   b.token_ = std::move(token);
-  b.deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(seconds));
+  b.deadline_ = Clock::now() +
+                std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   return b;
 }
 

@@ -34,8 +34,8 @@ struct VAtom {
 // Condition in negation normal form.
 struct Cond {
   enum Kind { True, False, Lit, Eq, And, Or, Forall, Exists } kind = True;
-  bool negated = false;  // Lit, Eq
-  VAtom atom;            // Lit; Eq uses atom.args[0..1]
+  bool negated = false;             // Lit, Eq
+  VAtom atom;                       // Lit; Eq uses atom.args[0..1]
   std::vector<std::uint32_t> vars;  // Forall, Exists
   std::vector<Cond> kids;
 };

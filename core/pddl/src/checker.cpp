@@ -32,8 +32,9 @@ class Checker {
       if (t.name.text == "object") continue;
       auto [it, fresh] = seenTypes.try_emplace(t.name.text, t.name.range);
       if (!fresh && report) {
-        error(f, t.name.range, "duplicate type " + quoted(t.name.text) + " (first declared at " +
-                                   posText(it->second.begin) + ")");
+        error(f, t.name.range,
+              "duplicate type " + quoted(t.name.text) + " (first declared at " +
+                  posText(it->second.begin) + ")");
       }
       if (report && t.parent && objects_.types().isSubtypeOf(t.parent->text, t.name.text)) {
         error(f, t.name.range, "type " + quoted(t.name.text) + " is its own ancestor");
@@ -42,16 +43,18 @@ class Checker {
     for (const auto& p : domain_.predicates) {
       auto [it, fresh] = predicates_.try_emplace(p.name.text, Signature{p.params, p.name.range});
       if (!fresh && report) {
-        error(f, p.name.range, "duplicate predicate " + quoted(p.name.text) +
-                                   " (first declared at " + posText(it->second.range.begin) + ")");
+        error(f, p.name.range,
+              "duplicate predicate " + quoted(p.name.text) + " (first declared at " +
+                  posText(it->second.range.begin) + ")");
       }
       if (report) checkParams(f, p.params, false);
     }
     for (const auto& fn : domain_.functions) {
       auto [it, fresh] = functions_.try_emplace(fn.name.text, Signature{fn.params, fn.name.range});
       if (!fresh && report) {
-        error(f, fn.name.range, "duplicate function " + quoted(fn.name.text) +
-                                    " (first declared at " + posText(it->second.range.begin) + ")");
+        error(f, fn.name.range,
+              "duplicate function " + quoted(fn.name.text) + " (first declared at " +
+                  posText(it->second.range.begin) + ")");
       }
       if (report) checkParams(f, fn.params, false);
     }
@@ -65,8 +68,9 @@ class Checker {
     for (const auto& a : domain_.actions) {
       auto [it, fresh] = actions.try_emplace(a.name.text, a.name.range);
       if (!fresh) {
-        error(f, a.name.range, "duplicate action " + quoted(a.name.text) + " (first declared at " +
-                                   posText(it->second.begin) + ")");
+        error(f, a.name.range,
+              "duplicate action " + quoted(a.name.text) + " (first declared at " +
+                  posText(it->second.begin) + ")");
       }
       checkParams(f, a.params);
       Scope scope(a.params);
@@ -102,8 +106,9 @@ class Checker {
     }
     checkFormula(f, p.goal, empty);
     if (p.hasMetric && !functions_.count("total-cost")) {
-      error(f, p.range, "`:metric` uses `total-cost`, which the domain does not declare in "
-                        "`:functions`");
+      error(f, p.range,
+            "`:metric` uses `total-cost`, which the domain does not declare in "
+            "`:functions`");
     }
   }
 
@@ -156,8 +161,9 @@ class Checker {
       checkTypes(f, o.types);
       auto [it, fresh] = seen.try_emplace(o.name.text, o.name.range);
       if (!fresh) {
-        error(f, o.name.range, std::string("duplicate ") + what + " " + quoted(o.name.text) +
-                                   " (first declared at " + posText(it->second.begin) + ")");
+        error(f, o.name.range,
+              std::string("duplicate ") + what + " " + quoted(o.name.text) +
+                  " (first declared at " + posText(it->second.begin) + ")");
       }
     }
   }
@@ -169,16 +175,17 @@ class Checker {
                  bool ground) {
     auto it = table.find(a.predicate.text);
     if (it == table.end()) {
-      error(f, a.predicate.range, std::string("undefined ") + kind + " " + quoted(a.predicate.text));
+      error(f, a.predicate.range,
+            std::string("undefined ") + kind + " " + quoted(a.predicate.text));
       checkTerms(f, a, scope);
       return;
     }
     const auto& params = it->second.params;
     if (params.size() != a.args.size()) {
-      error(f, a.range, std::string("wrong number of arguments for ") + kind + " " +
-                            quoted(a.predicate.text) + ": " + std::to_string(a.args.size()) +
-                            " given, " + std::to_string(params.size()) + " expected (declared at " +
-                            posText(it->second.range.begin) + ")");
+      error(f, a.range,
+            std::string("wrong number of arguments for ") + kind + " " + quoted(a.predicate.text) +
+                ": " + std::to_string(a.args.size()) + " given, " + std::to_string(params.size()) +
+                " expected (declared at " + posText(it->second.range.begin) + ")");
       checkTerms(f, a, scope);
       return;
     }
@@ -191,18 +198,18 @@ class Checker {
         continue;
       }
       if (!objects_.contains(t.name.text)) {
-        error(f, t.name.range, std::string("undefined ") + (ground ? "object " : "constant ") +
-                                   quoted(t.name.text));
+        error(f, t.name.range,
+              std::string("undefined ") + (ground ? "object " : "constant ") + quoted(t.name.text));
         continue;
       }
       if (!objects_.fits(t.name.text, params[i].types)) {
         const auto* own = objects_.typesOf(t.name.text);
         std::string ownText = own && !own->empty() ? (*own)[0] : std::string("object");
-        error(f, t.name.range, std::string(ground ? "object " : "constant ") +
-                                   quoted(t.name.text) + " of type " + quoted(ownText) +
-                                   " does not fit argument " + std::to_string(i + 1) + " of " +
-                                   quoted(a.predicate.text) + " (type " +
-                                   quoted(typeListText(params[i].types)) + ")");
+        error(f, t.name.range,
+              std::string(ground ? "object " : "constant ") + quoted(t.name.text) + " of type " +
+                  quoted(ownText) + " does not fit argument " + std::to_string(i + 1) + " of " +
+                  quoted(a.predicate.text) + " (type " + quoted(typeListText(params[i].types)) +
+                  ")");
       }
     }
   }

@@ -39,10 +39,17 @@ std::string shape(const SExpr& e) {
 }
 
 const std::vector<std::string>& supportedRequirements() {
-  static const std::vector<std::string> r = {
-      ":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions",
-      ":equality", ":existential-preconditions", ":universal-preconditions",
-      ":quantified-preconditions", ":conditional-effects", ":adl", ":action-costs"};
+  static const std::vector<std::string> r = {":strips",
+                                             ":typing",
+                                             ":negative-preconditions",
+                                             ":disjunctive-preconditions",
+                                             ":equality",
+                                             ":existential-preconditions",
+                                             ":universal-preconditions",
+                                             ":quantified-preconditions",
+                                             ":conditional-effects",
+                                             ":adl",
+                                             ":action-costs"};
   return r;
 }
 
@@ -112,8 +119,8 @@ class Builder {
         continue;
       }
       if (!variables && isVar) {
-        err_.error(e.range, std::string("expected a ") + what + " name, found variable " +
-                                quoted(e.text));
+        err_.error(e.range,
+                   std::string("expected a ") + what + " name, found variable " + quoted(e.text));
         continue;
       }
       if (variables && e.text.size() == 1) {
@@ -149,8 +156,8 @@ class Builder {
 
   std::optional<Term> term(const SExpr& e) {
     if (e.isList) {
-      err_.error(e.range, "function terms are not supported here (object fluents); found " +
-                              shape(e));
+      err_.error(e.range,
+                 "function terms are not supported here (object fluents); found " + shape(e));
       return std::nullopt;
     }
     return Term{isVariableText(e.text), Name{e.text, e.range}};
@@ -165,8 +172,8 @@ class Builder {
     a.predicate = Name{e.items[0].text, e.items[0].range};
     a.range = e.range;
     if (isVariableText(a.predicate.text)) {
-      err_.error(e.items[0].range, "expected a predicate name, found variable " +
-                                       quoted(a.predicate.text));
+      err_.error(e.items[0].range,
+                 "expected a predicate name, found variable " + quoted(a.predicate.text));
       return std::nullopt;
     }
     bool ok = true;
@@ -250,8 +257,9 @@ class Builder {
       err_.error(e.range, "preferences (`preference`) are not supported");
     } else if (h == "at" && e.items.size() == 3 && !e.items[1].isList &&
                (e.items[1].text == "start" || e.items[1].text == "end")) {
-      err_.error(e.range, "timed conditions (`at start`/`at end`) are not supported "
-                          "(durative actions)");
+      err_.error(e.range,
+                 "timed conditions (`at start`/`at end`) are not supported "
+                 "(durative actions)");
     } else {
       if (auto a = atom(e, "an atom")) {
         f.kind = FormulaKind::Atom;
@@ -316,8 +324,9 @@ class Builder {
                               "(numeric fluents)");
     } else if (h == "at" && e.items.size() == 3 && !e.items[1].isList &&
                (e.items[1].text == "start" || e.items[1].text == "end")) {
-      err_.error(e.range, "timed effects (`at start`/`at end`) are not supported (durative "
-                          "actions)");
+      err_.error(e.range,
+                 "timed effects (`at start`/`at end`) are not supported (durative "
+                 "actions)");
     } else {
       if (auto a = atom(e, "an effect")) {
         ef.kind = EffectKind::Add;
@@ -349,8 +358,8 @@ class Builder {
     if (!amount.isList) {
       auto v = parseNumber(amount.text);
       if (!v) {
-        err_.error(amount.range, "expected a number or a cost function term, found " +
-                                     quoted(amount.text));
+        err_.error(amount.range,
+                   "expected a number or a cost function term, found " + quoted(amount.text));
         return;
       }
       if (*v < 0) {
@@ -424,13 +433,12 @@ std::optional<Name> header(Builder& b, ErrorBudget& err, const SExpr& e, const c
 const SExpr* defineForm(const std::vector<SExpr>& top, ErrorBudget& err, const char* what) {
   const SExpr* def = nullptr;
   for (const auto& e : top) {
-    if (!def && e.isList && !e.items.empty() && !e.items[0].isList &&
-        e.items[0].text == "define") {
+    if (!def && e.isList && !e.items.empty() && !e.items[0].isList && e.items[0].text == "define") {
       def = &e;
       continue;
     }
-    err.error(e.range, std::string("unexpected ") + shape(e) + " outside the " + what +
-                           " definition");
+    err.error(e.range,
+              std::string("unexpected ") + shape(e) + " outside the " + what + " definition");
   }
   if (!def && top.empty()) {
     err.error({{1, 1}, {1, 1}},
@@ -477,15 +485,16 @@ void parseAction(Builder& b, ErrorBudget& err, const SExpr& sec, Domain& d) {
       seen = &seenEff;
       a.effect = b.effect(val);
     } else if (key.text == ":duration" || key.text == ":condition") {
-      err.error(key.range, quoted(key.text) + " belongs to durative actions, which are not "
-                                              "supported");
+      err.error(key.range, quoted(key.text) +
+                               " belongs to durative actions, which are not "
+                               "supported");
       continue;
     } else {
       err.error(key.range, "unknown action key " + quoted(key.text));
       continue;
     }
-    if (*seen) err.error(key.range, "duplicate " + quoted(key.text) + " in action " +
-                                        quoted(a.name.text));
+    if (*seen)
+      err.error(key.range, "duplicate " + quoted(key.text) + " in action " + quoted(a.name.text));
     *seen = true;
   }
   d.actions.push_back(std::move(a));
@@ -515,8 +524,8 @@ std::optional<Domain> parseDomain(std::string_view text, const std::string& file
   for (std::size_t i = 2; i < def->items.size(); ++i) {
     const SExpr& sec = def->items[i];
     if (!sec.isList || sec.items.empty() || sec.items[0].isList) {
-      err.error(sec.range, "expected a domain section such as `(:predicates ...)`, found " +
-                               shape(sec));
+      err.error(sec.range,
+                "expected a domain section such as `(:predicates ...)`, found " + shape(sec));
       continue;
     }
     const std::string& k = sec.items[0].text;
@@ -539,8 +548,8 @@ std::optional<Domain> parseDomain(std::string_view text, const std::string& file
       for (std::size_t j = 1; j < sec.items.size(); ++j) {
         const SExpr& p = sec.items[j];
         if (!p.isList || p.items.empty() || p.items[0].isList) {
-          err.error(p.range, "expected a predicate declaration `(name ?x - type ...)`, found " +
-                                 shape(p));
+          err.error(p.range,
+                    "expected a predicate declaration `(name ?x - type ...)`, found " + shape(p));
           continue;
         }
         d.predicates.push_back(PredicateDecl{Name{p.items[0].text, p.items[0].range},
@@ -561,8 +570,8 @@ std::optional<Domain> parseDomain(std::string_view text, const std::string& file
           continue;
         }
         if (!p.isList || p.items.empty() || p.items[0].isList) {
-          err.error(p.range, "expected a function declaration `(name ?x - type ...)`, found " +
-                                 shape(p));
+          err.error(p.range,
+                    "expected a function declaration `(name ?x - type ...)`, found " + shape(p));
           continue;
         }
         d.functions.push_back(FunctionDecl{Name{p.items[0].text, p.items[0].range},
@@ -608,8 +617,7 @@ std::optional<Problem> parseProblem(std::string_view text, const std::string& fi
   for (std::size_t i = 2; i < def->items.size(); ++i) {
     const SExpr& sec = def->items[i];
     if (!sec.isList || sec.items.empty() || sec.items[0].isList) {
-      err.error(sec.range, "expected a problem section such as `(:init ...)`, found " +
-                               shape(sec));
+      err.error(sec.range, "expected a problem section such as `(:init ...)`, found " + shape(sec));
       continue;
     }
     const std::string& k = sec.items[0].text;
@@ -675,13 +683,14 @@ std::optional<Problem> parseProblem(std::string_view text, const std::string& fi
                 !sec.items[2].items[0].isList && sec.items[2].items[0].text == "total-cost";
       if (ok) {
         p.hasMetric = true;
-      } else if (sec.items.size() >= 2 && !sec.items[1].isList &&
-                 sec.items[1].text == "maximize") {
-        err.error(sec.range, "`:metric maximize` is not supported; only "
-                             "`(:metric minimize (total-cost))` is");
+      } else if (sec.items.size() >= 2 && !sec.items[1].isList && sec.items[1].text == "maximize") {
+        err.error(sec.range,
+                  "`:metric maximize` is not supported; only "
+                  "`(:metric minimize (total-cost))` is");
       } else {
-        err.error(sec.range, "this metric is not supported; only "
-                             "`(:metric minimize (total-cost))` is");
+        err.error(sec.range,
+                  "this metric is not supported; only "
+                  "`(:metric minimize (total-cost))` is");
       }
     } else if (k == ":constraints") {
       err.error(sec.range, "state-trajectory constraints (`:constraints`) are not supported");

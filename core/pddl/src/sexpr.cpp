@@ -126,11 +126,11 @@ class Reader {
       std::string why;
       if (!suspicious_.empty()) {
         culprit = suspicious_.front().first;
-        why = " (line " + std::to_string(suspicious_.front().second) +
-              " is indented as if it were)";
+        why =
+            " (line " + std::to_string(suspicious_.front().second) + " is indented as if it were)";
       }
-      std::string msg = "unbalanced parenthesis: '(' opened at " + posText(culprit) +
-                        " is never closed" + why;
+      std::string msg =
+          "unbalanced parenthesis: '(' opened at " + posText(culprit) + " is never closed" + why;
       if (stack_.size() > 1 && why.empty()) {
         msg += " (" + std::to_string(stack_.size()) + " lists are open at the end of the file)";
       }

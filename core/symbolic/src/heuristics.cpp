@@ -50,13 +50,17 @@ struct Relaxation {
     preOf.resize(total);
     achievers.resize(total);
     std::vector<FactId> pre;
-    auto addROp = [&](const std::vector<FactId>& p, const std::vector<FactId>& eff, Cost c, OpId op) {
+    auto addROp = [&](const std::vector<FactId>& p, const std::vector<FactId>& eff, Cost c,
+                      OpId op) {
       if (eff.empty()) return;
       pre = p;
       std::sort(pre.begin(), pre.end());
       pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
-      ROp r{static_cast<std::uint32_t>(preData.size()), static_cast<std::uint32_t>(pre.size()),
-            static_cast<std::uint32_t>(effData.size()), static_cast<std::uint32_t>(eff.size()), c,
+      ROp r{static_cast<std::uint32_t>(preData.size()),
+            static_cast<std::uint32_t>(pre.size()),
+            static_cast<std::uint32_t>(effData.size()),
+            static_cast<std::uint32_t>(eff.size()),
+            c,
             op};
       const auto id = static_cast<std::uint32_t>(rops.size());
       for (FactId f : pre) {
@@ -88,10 +92,18 @@ struct Relaxation {
     for (std::size_t i = 0; i < rops.size(); ++i) baseCost[i] = rops[i].cost;
   }
 
-  [[nodiscard]] const FactId* preBegin(std::uint32_t r) const { return preData.data() + rops[r].preBegin; }
-  [[nodiscard]] const FactId* preEnd(std::uint32_t r) const { return preBegin(r) + rops[r].preCount; }
-  [[nodiscard]] const FactId* effBegin(std::uint32_t r) const { return effData.data() + rops[r].effBegin; }
-  [[nodiscard]] const FactId* effEnd(std::uint32_t r) const { return effBegin(r) + rops[r].effCount; }
+  [[nodiscard]] const FactId* preBegin(std::uint32_t r) const {
+    return preData.data() + rops[r].preBegin;
+  }
+  [[nodiscard]] const FactId* preEnd(std::uint32_t r) const {
+    return preBegin(r) + rops[r].preCount;
+  }
+  [[nodiscard]] const FactId* effBegin(std::uint32_t r) const {
+    return effData.data() + rops[r].effBegin;
+  }
+  [[nodiscard]] const FactId* effEnd(std::uint32_t r) const {
+    return effBegin(r) + rops[r].effCount;
+  }
 
   FactId numFacts = 0, initFact = 0, goalFact = 0;
   std::uint32_t goalROp = 0, goalCount = 0;
@@ -106,7 +118,10 @@ struct Relaxation {
 class Exploration {
  public:
   explicit Exploration(const Relaxation& r)
-      : r_(r), factCost(r.numFacts + 2), supporter(r.numFacts + 2), unsat(r.rops.size()),
+      : r_(r),
+        factCost(r.numFacts + 2),
+        supporter(r.numFacts + 2),
+        unsat(r.rops.size()),
         acc(r.rops.size()) {}
 
   // Costs per relaxed operator in `ropCost`. With `stopAtGoal`, ends once the
@@ -190,8 +205,12 @@ class RelaxedHeuristic final : public Heuristic {
  public:
   enum class Kind { Max, Add, FF };
   RelaxedHeuristic(const Task& task, CostType costType, Kind kind)
-      : task_(task), relax_(task, costType), explore_(relax_), kind_(kind),
-        opMarked_(task.ops.size(), 0), factSeen_(relax_.numFacts + 2, 0) {}
+      : task_(task),
+        relax_(task, costType),
+        explore_(relax_),
+        kind_(kind),
+        opMarked_(task.ops.size(), 0),
+        factSeen_(relax_.numFacts + 2, 0) {}
 
   Cost evaluate(StateView s, std::vector<OpId>* preferred) override {
     if (preferred) preferred->clear();
@@ -255,8 +274,12 @@ class RelaxedHeuristic final : public Heuristic {
 class LmCutHeuristic final : public Heuristic {
  public:
   explicit LmCutHeuristic(const Task& task)
-      : relax_(task, CostType::Normal), explore_(relax_), cost_(relax_.rops.size()),
-        pcf_(relax_.rops.size()), zone_(relax_.numFacts + 2), reached_(relax_.numFacts + 2),
+      : relax_(task, CostType::Normal),
+        explore_(relax_),
+        cost_(relax_.rops.size()),
+        pcf_(relax_.rops.size()),
+        zone_(relax_.numFacts + 2),
+        reached_(relax_.numFacts + 2),
         inCut_(relax_.rops.size(), 0) {}
 
   Cost evaluate(StateView s, std::vector<OpId>* preferred) override {

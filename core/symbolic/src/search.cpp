@@ -118,7 +118,12 @@ class DualQueue {
 class LazyGbfs final : public Engine {
  public:
   LazyGbfs(const Task& task, Heuristic& h, std::optional<Cost> bound)
-      : task_(task), h_(h), succ_(task), space_(task), buffer_(task.numFacts()), bound_(bound),
+      : task_(task),
+        h_(h),
+        succ_(task),
+        space_(task),
+        buffer_(task.numFacts()),
+        bound_(bound),
         open_(true) {}
 
   Step step() override {
@@ -218,8 +223,14 @@ class EagerSearch final : public Engine {
     bool pruneWithH = false;            // bound on g + h (admissible h only)
   };
   EagerSearch(const Task& task, Heuristic& h, Config cfg, std::optional<Cost> bound)
-      : task_(task), h_(h), cfg_(cfg), succ_(task), space_(task), buffer_(task.numFacts()),
-        bound_(bound), open_(cfg.usePreferred) {}
+      : task_(task),
+        h_(h),
+        cfg_(cfg),
+        succ_(task),
+        space_(task),
+        buffer_(task.numFacts()),
+        bound_(bound),
+        open_(cfg.usePreferred) {}
 
   Step step() override {
     if (!started_) return start();
@@ -354,14 +365,13 @@ SearchStatus drive(Engine& engine, const SearchOptions& opt, const std::string& 
       if (opt.progress && since(lastReport) >= 1.0) {
         lastReport = Clock::now();
         const auto& st = engine.stats;
-        report(opt.progress,
-               {"search.progress",
-                label + ": expanded " + std::to_string(st.expanded) + ", best h " +
-                    std::to_string(engine.bestH()),
-                {{"expanded", static_cast<double>(st.expanded)},
-                 {"generated", static_cast<double>(st.generated)},
-                 {"best_h", static_cast<double>(engine.bestH())},
-                 {"seconds", since(t0)}}});
+        report(opt.progress, {"search.progress",
+                              label + ": expanded " + std::to_string(st.expanded) + ", best h " +
+                                  std::to_string(engine.bestH()),
+                              {{"expanded", static_cast<double>(st.expanded)},
+                               {"generated", static_cast<double>(st.generated)},
+                               {"best_h", static_cast<double>(engine.bestH())},
+                               {"seconds", since(t0)}}});
       }
     }
     const Step r = engine.step();
@@ -404,9 +414,10 @@ SearchResult runAnytime(const Task& task, const SearchOptions& opt) {
     return res;
   };
 
+  auto ffUnit = makeHeuristic("ff", task, CostType::Unit);
   auto ff = makeHeuristic("ff", task, CostType::PlusOne);
   {
-    LazyGbfs gbfs(task, *ff, opt.costBound);
+    LazyGbfs gbfs(task, *ffUnit, opt.costBound);
     const SearchStatus st = drive(gbfs, opt, "anytime/gbfs", res.stats);
     if (st == SearchStatus::Solved) {
       found(*gbfs.plan, "gbfs");
@@ -462,18 +473,21 @@ SearchResult runSingle(const Task& task, const SearchOptions& opt) {
   std::unique_ptr<Heuristic> h;
   std::unique_ptr<Engine> engine;
   const std::string& p = opt.planner;
+  // Greedy searches see every operator as cost 1, as LAMA's first iteration
+  // does: on cost domains (elevators) that finds plans far more reliably,
+  // and the anytime planner improves cost afterwards.
   if (p == "gbfs") {
-    h = makeHeuristic("ff", task, task.unitCost ? CostType::Unit : CostType::PlusOne);
+    h = makeHeuristic("ff", task, CostType::Unit);
     engine = std::make_unique<LazyGbfs>(task, *h, opt.costBound);
   } else if (p == "eager-gbfs") {
-    h = makeHeuristic("ff", task, task.unitCost ? CostType::Unit : CostType::PlusOne);
+    h = makeHeuristic("ff", task, CostType::Unit);
     EagerSearch::Config cfg;
     cfg.weightG = 0;
     cfg.usePreferred = true;
     cfg.goalTestAtGeneration = true;
     engine = std::make_unique<EagerSearch>(task, *h, cfg, opt.costBound);
   } else {
-    std::string hname = p == "astar" ? optimalHeuristicName(task)
+    std::string hname = p == "astar"        ? optimalHeuristicName(task)
                         : p == "astar-hmax" ? "hmax"
                                             : "blind";
     h = makeHeuristic(hname, task);

@@ -59,8 +59,7 @@ std::size_t StateRegistry::memoryBytes() const {
   return words_.capacity() * sizeof(Word) + table_.capacity() * sizeof(StateId);
 }
 
-SuccessorGenerator::SuccessorGenerator(const Task& task)
-    : task_(task), byFact_(task.numFacts()) {
+SuccessorGenerator::SuccessorGenerator(const Task& task) : task_(task), byFact_(task.numFacts()) {
   for (OpId o = 0; o < task.ops.size(); ++o) {
     const auto& pre = task.ops[o].prePos;
     if (pre.empty()) {

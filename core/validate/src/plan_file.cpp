@@ -202,8 +202,7 @@ class PlanParser {
 
 }  // namespace
 
-std::optional<Plan> parsePlan(std::string_view text, const std::string& file,
-                              Diagnostics& diags) {
+std::optional<Plan> parsePlan(std::string_view text, const std::string& file, Diagnostics& diags) {
   return PlanParser(text, file, diags).run();
 }
 

@@ -105,9 +105,7 @@ class Replayer {
     if (!actionCosts) result.cost = static_cast<double>(result.stepsApplied);
   }
 
-  const pddl::ActionDecl& actionOf(const PlanStep& step) const {
-    return *actions_.at(step.action);
-  }
+  const pddl::ActionDecl& actionOf(const PlanStep& step) const { return *actions_.at(step.action); }
 
   // Checks name, arity and argument types, then binds the parameters and
   // evaluates the precondition. On success binding_ holds the parameters.
@@ -119,9 +117,8 @@ class Replayer {
     }
     const pddl::ActionDecl& action = *found->second;
     if (action.params.size() != step.args.size()) {
-      why = "action " + quoted(step.action) + " takes " +
-            plural(action.params.size(), "argument") + ", " + std::to_string(step.args.size()) +
-            " given";
+      why = "action " + quoted(step.action) + " takes " + plural(action.params.size(), "argument") +
+            ", " + std::to_string(step.args.size()) + " given";
       return false;
     }
     for (std::size_t k = 0; k < step.args.size(); ++k) {
@@ -320,8 +317,8 @@ class Replayer {
         std::string detail;
         forEachAssignment(f.vars, [&] {
           if (holds(f.children.front())) return true;
-          detail = " fails for " + assignmentText(f.vars.size()) + ": " +
-                   explain(f.children.front());
+          detail =
+              " fails for " + assignmentText(f.vars.size()) + ": " + explain(f.children.front());
           return false;
         });
         return whole + detail;
@@ -385,9 +382,9 @@ class Replayer {
   const pddl::Domain& domain_;
   pddl::ObjectTable objects_;
   std::unordered_map<std::string, const pddl::ActionDecl*> actions_;
-  std::unordered_set<std::string> state_;                // ground atoms `pred a b`
-  std::unordered_map<std::string, double> values_;       // function terms `f a b`
-  std::vector<std::pair<std::string, std::string>> binding_;  // variable -> object
+  std::unordered_set<std::string> state_;                              // ground atoms `pred a b`
+  std::unordered_map<std::string, double> values_;                     // function terms `f a b`
+  std::vector<std::pair<std::string, std::string>> binding_;           // variable -> object
   std::unordered_map<std::string, std::vector<std::string>> domains_;  // type list -> objects
 };
 

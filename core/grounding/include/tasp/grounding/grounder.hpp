@@ -27,8 +27,8 @@ namespace tasp::grounding {
 inline constexpr std::size_t kMaxDisjuncts = 4096;
 
 struct GroundingStats {
-  std::size_t facts = 0;          // fluent facts in the task
-  std::size_t staticFacts = 0;    // folded away
+  std::size_t facts = 0;        // fluent facts in the task
+  std::size_t staticFacts = 0;  // folded away
   std::size_t operators = 0;
   std::size_t ruleInstances = 0;  // reachability rule firings
   double seconds = 0;

@@ -57,8 +57,8 @@ class StateRegistry {
   [[nodiscard]] std::uint64_t hash(const Word* w) const;
   void grow();
   std::size_t numWords_;
-  std::vector<Word> words_;       // count_ * numWords_
-  std::vector<StateId> table_;    // open addressing; kEmpty marks free slots
+  std::vector<Word> words_;     // count_ * numWords_
+  std::vector<StateId> table_;  // open addressing; kEmpty marks free slots
   std::size_t count_ = 0;
 };
 

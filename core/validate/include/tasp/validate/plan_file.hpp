@@ -35,8 +35,7 @@ struct Plan {
 // with their line and column; any error makes the result nullopt. Scanning
 // is iterative and the number of messages is capped, so hostile input
 // (binary data, huge files) can neither overflow the stack nor flood `diags`.
-std::optional<Plan> parsePlan(std::string_view text, const std::string& file,
-                              Diagnostics& diags);
+std::optional<Plan> parsePlan(std::string_view text, const std::string& file, Diagnostics& diags);
 
 // One `(action arg ...)` line per step, each ending in '\n'.
 std::string formatPlan(const std::vector<PlanStep>& steps);
