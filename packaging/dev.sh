@@ -37,7 +37,7 @@ case "${1:-}" in
     ctest --preset ci-release
     # 4. libFuzzer on the PDDL and plan parsers, briefly.
     cmake --preset fuzz > /dev/null
-    cmake --build --preset fuzz
+    cmake --build --preset fuzz --target pddl_fuzz plan_fuzz
     for target in pddl_fuzz plan_fuzz; do
       corpus=$(mktemp -d)
       cp tests/data/bad/*.pddl tests/data/ipc/blocks/*.pddl tests/data/ipc/miconic-simpleadl/domain.pddl "$corpus"/

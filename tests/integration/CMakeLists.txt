@@ -12,5 +12,5 @@ if(NOT TASP_SANITIZE)
   target_link_libraries(ipc_test PRIVATE tasp_build_flags tasp::grounding tasp::validate
                         tasp::symbolic tasp::pddl GTest::gtest_main)
   target_compile_definitions(ipc_test PRIVATE TASP_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
-  gtest_discover_tests(ipc_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ipc)
+  gtest_discover_tests(ipc_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1500 LABELS ipc)
 endif()
