@@ -28,6 +28,9 @@ add_library(tasp_build_flags INTERFACE)
 target_compile_options(tasp_build_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wunused
                        -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough)
+# GCC 12 reports a false -Wrestrict inside libstdc++ for `"text" + std::string`
+# at -O3 (GCC bug 105329); it is not about our code.
+target_compile_options(tasp_build_flags INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(TASP_WERROR)
   target_compile_options(tasp_build_flags INTERFACE -Werror)
 endif()
