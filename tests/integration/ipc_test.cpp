@@ -183,8 +183,8 @@ TEST_P(IpcOptimal, AStarCostEqualsFastDownwardLmCut) {
 INSTANTIATE_TEST_SUITE_P(Ipc, IpcOptimal, ::testing::ValuesIn(optimalCases()), caseName);
 
 TEST(IpcSet, CoversTheStagedDomains) {
-  EXPECT_EQ(allProblems().size(), 140U);  // 14 supported domains x 10 problems
-  EXPECT_EQ(solveCases().size(), 138U);
+  EXPECT_EQ(allProblems().size(), 150U);  // 15 supported domains x 10 problems
+  EXPECT_EQ(solveCases().size(), 148U);
   EXPECT_GE(optimalCases().size(), 50U);
 }
 
