@@ -104,8 +104,9 @@ std::string caseName(const ::testing::TestParamInfo<Case>& info) {
   return n;
 }
 
-// Problems the satisficing default does not solve yet (lazy GBFS with FF
-// only; LAMA's landmark heuristic is what solves them in Fast Downward).
+// Problems the satisficing default does not solve in reasonable time yet
+// (Fast Downward's LAMA needs 570k expansions on depot p04; our landmark
+// set is smaller than its RHW landmarks).
 // Kept visible here and in the issue note, and checked below to still load
 // and ground; remove an entry once the planner solves it.
 const std::vector<Case> kKnownUnsolved = {
@@ -184,7 +185,7 @@ INSTANTIATE_TEST_SUITE_P(Ipc, IpcOptimal, ::testing::ValuesIn(optimalCases()), c
 
 TEST(IpcSet, CoversTheStagedDomains) {
   EXPECT_EQ(allProblems().size(), 150U);  // 15 supported domains x 10 problems
-  EXPECT_EQ(solveCases().size(), 148U);
+  EXPECT_EQ(solveCases().size(), 149U);
   EXPECT_GE(optimalCases().size(), 50U);
 }
 

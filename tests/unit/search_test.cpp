@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "tasp/symbolic/heuristics.hpp"
+#include "tasp/symbolic/landmarks.hpp"
 #include "tasp/symbolic/search.hpp"
 #include "tasp/symbolic/state.hpp"
 #include "test_tasks.hpp"
@@ -53,6 +56,68 @@ TEST(Heuristics, ValuesOnTheSussmanAnomaly) {
   SuccessorGenerator gen(t);
   for (OpId op : preferred) EXPECT_TRUE(gen.isApplicable(s.view(), op)) << t.ops[op].name;
   EXPECT_EQ(t.ops[preferred[0]].name, "(unstack c a)");
+}
+
+FactId factNamed(const Task& t, const std::string& name) {
+  const auto it = std::find(t.factNames.begin(), t.factNames.end(), name);
+  EXPECT_NE(it, t.factNames.end()) << name;
+  return static_cast<FactId>(it - t.factNames.begin());
+}
+
+TEST(Landmarks, SussmanLandmarksAndTheirCount) {
+  const Task t = groundText(tasp::testing::kBlocks, tasp::testing::kSussman);
+  const LandmarkCount lm(t);
+  ASSERT_TRUE(lm.goalReachable());
+  const auto& l = lm.landmarks();
+  auto isLandmark = [&](const std::string& name) {
+    return std::find(l.begin(), l.end(), factNamed(t, name)) != l.end();
+  };
+  // Stacking is the only way onto a block, so each block moved must be
+  // held; picking a up in any way needs a clear.
+  for (const char* f : {"(on a b)", "(on b c)", "(holding a)", "(holding b)", "(clear a)"}) {
+    EXPECT_TRUE(isLandmark(f)) << f;
+  }
+  // Label propagation finds preconditions shared by all achievers, not
+  // shared effects: (holding c) is a true landmark it cannot see, and
+  // (ontable c) is none at all (c may go anywhere).
+  EXPECT_FALSE(isLandmark("(ontable c)"));
+
+  std::vector<Word> acc0(lm.words()), acc1(lm.words());
+  StateBuffer s = initialState(t);
+  lm.accept(s.view(), nullptr, acc0.data());
+  const Cost h0 = lm.value(s.view(), acc0.data());
+  EXPECT_GT(h0, 0);
+  // Unstack c from a: (clear a) becomes true and is accepted.
+  SuccessorGenerator gen(t);
+  OpId unstack = 0;
+  for (OpId o = 0; o < t.ops.size(); ++o) {
+    if (t.ops[o].name == "(unstack c a)") unstack = o;
+  }
+  StateBuffer next(t.numFacts());
+  gen.apply(s.view(), unstack, next);
+  lm.accept(next.view(), acc0.data(), acc1.data());
+  const auto index = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(l.begin(), l.end(), factNamed(t, name)) - l.begin());
+  };
+  const std::size_t clearA = index("(clear a)");
+  EXPECT_FALSE((acc0[clearA / 64] >> (clearA % 64)) & 1U);
+  EXPECT_TRUE((acc1[clearA / 64] >> (clearA % 64)) & 1U);
+  // One landmark fewer to achieve, but (handempty) and (clear c), accepted
+  // and now false, are needed again: each precedes every achiever of a
+  // landmark still open ((holding a), (on b c)).
+  EXPECT_EQ(lm.value(next.view(), acc1.data()), h0 - 1 + 2);
+  std::vector<OpId> applicable, preferred;
+  gen.applicable(s.view(), applicable);
+  lm.preferred(s.view(), acc0.data(), applicable, preferred);
+  EXPECT_NE(std::find(preferred.begin(), preferred.end(), unstack), preferred.end());
+}
+
+TEST(Landmarks, UnreachableGoalIsReported) {
+  Task t;
+  t.factNames = {"(a)", "(b)"};
+  t.init = {0};
+  t.goalPos = {1};
+  EXPECT_FALSE(LandmarkCount(t).goalReachable());
 }
 
 TEST(Heuristics, LmCutRefusesConditionalEffects) {

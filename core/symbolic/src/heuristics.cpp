@@ -160,6 +160,42 @@ class Exploration {
     }
   }
 
+  // After the costs of `changed` relaxed operators went down, lowers h^max
+  // values to the new fixpoint. Values only decrease, so the old ones are
+  // upper bounds and a decrease-only Dijkstra from the changed operators
+  // reaches the same result as a full run, touching far less.
+  void decreaseMax(const std::vector<std::uint32_t>& changed, const std::vector<Cost>& ropCost) {
+    heap_ = {};
+    auto lower = [&](std::uint32_t r) {
+      const Cost v = acc[r] + ropCost[r];
+      for (const FactId* e = r_.effBegin(r); e != r_.effEnd(r); ++e) {
+        if (v < factCost[*e]) {
+          factCost[*e] = v;
+          supporter[*e] = r;
+          heap_.push({v, *e});
+        }
+      }
+    };
+    for (std::uint32_t r : changed) {
+      if (unsat[r] == 0) lower(r);
+    }
+    while (!heap_.empty()) {
+      const auto [c, f] = heap_.top();
+      heap_.pop();
+      if (c > factCost[f]) continue;
+      for (std::uint32_t r : r_.preOf[f]) {
+        if (unsat[r] != 0 || acc[r] <= c) continue;
+        Cost m = 0;
+        for (const FactId* p = r_.preBegin(r); p != r_.preEnd(r); ++p)
+          m = std::max(m, factCost[*p]);
+        if (m < acc[r]) {
+          acc[r] = m;
+          lower(r);
+        }
+      }
+    }
+  }
+
   const Relaxation& r_;
   std::vector<Cost> factCost;
   std::vector<std::uint32_t> supporter;
@@ -278,6 +314,9 @@ class LmCutHeuristic final : public Heuristic {
         explore_(relax_),
         cost_(relax_.rops.size()),
         pcf_(relax_.rops.size()),
+        pcfStart_(relax_.numFacts + 3),
+        pcfFill_(relax_.numFacts + 2),
+        pcfOps_(relax_.rops.size()),
         zone_(relax_.numFacts + 2),
         reached_(relax_.numFacts + 2),
         inCut_(relax_.rops.size(), 0) {}
@@ -291,8 +330,9 @@ class LmCutHeuristic final : public Heuristic {
     const auto numROps = static_cast<std::uint32_t>(relax_.rops.size());
     const FactId total = relax_.numFacts + 2;
     while (explore_.factCost[relax_.goalFact] > 0) {
-      // Precondition choice function: the most expensive precondition.
-      pcfBuckets_.assign(total, {});
+      // Precondition choice function: the most expensive precondition,
+      // grouped by that fact (counting sort into flat arrays).
+      std::fill(pcfStart_.begin(), pcfStart_.end(), 0);
       for (std::uint32_t r = 0; r < numROps; ++r) {
         if (explore_.unsat[r] != 0) {
           pcf_[r] = kNoFact;
@@ -307,7 +347,12 @@ class LmCutHeuristic final : public Heuristic {
           }
         }
         pcf_[r] = best;
-        pcfBuckets_[best].push_back(r);
+        ++pcfStart_[best + 1];
+      }
+      for (FactId f = 0; f < total; ++f) pcfStart_[f + 1] += pcfStart_[f];
+      std::copy(pcfStart_.begin(), pcfStart_.end() - 1, pcfFill_.begin());
+      for (std::uint32_t r = 0; r < numROps; ++r) {
+        if (pcf_[r] != kNoFact) pcfOps_[pcfFill_[pcf_[r]]++] = r;
       }
       // Goal zone: facts with a zero-cost path to the goal.
       std::fill(zone_.begin(), zone_.end(), 0);
@@ -342,7 +387,8 @@ class LmCutHeuristic final : public Heuristic {
       while (!queue_.empty()) {
         const FactId f = queue_.back();
         queue_.pop_back();
-        for (std::uint32_t r : pcfBuckets_[f]) {
+        for (std::uint32_t k = pcfStart_[f]; k < pcfStart_[f + 1]; ++k) {
+          const std::uint32_t r = pcfOps_[k];
           bool crosses = false;
           for (const FactId* e = relax_.effBegin(r); e != relax_.effEnd(r); ++e) {
             if (zone_[*e]) {
@@ -365,7 +411,7 @@ class LmCutHeuristic final : public Heuristic {
         inCut_[r] = 0;
       }
       h += m;
-      explore_.run(s, cost_, true, false);
+      explore_.decreaseMax(cut_, cost_);
     }
     return h;
   }
@@ -378,7 +424,7 @@ class LmCutHeuristic final : public Heuristic {
   Exploration explore_;
   std::vector<Cost> cost_;
   std::vector<FactId> pcf_;
-  std::vector<std::vector<std::uint32_t>> pcfBuckets_;
+  std::vector<std::uint32_t> pcfStart_, pcfFill_, pcfOps_;  // ops grouped by pcf
   std::vector<char> zone_, reached_, inCut_;
   std::vector<FactId> queue_;
   std::vector<std::uint32_t> cut_;

@@ -8,6 +8,7 @@
 #include <queue>
 
 #include "tasp/symbolic/heuristics.hpp"
+#include "tasp/symbolic/landmarks.hpp"
 #include "tasp/symbolic/state.hpp"
 
 namespace tasp::symbolic {
@@ -24,7 +25,7 @@ const char* toString(SearchStatus s) {
 }
 
 const std::vector<std::string>& plannerNames() {
-  static const std::vector<std::string> names = {"gbfs",       "eager-gbfs",  "astar",
+  static const std::vector<std::string> names = {"gbfs",       "gbfs-ff",     "eager-gbfs", "astar",
                                                  "astar-hmax", "astar-blind", "anytime"};
   return names;
 }
@@ -113,24 +114,56 @@ class DualQueue {
   long priority_[2] = {0, 0};
 };
 
-// Lazy greedy best-first: successors enter the queue with their parent's
-// h and are evaluated only when popped.
+// N open lists used in turn; the one picked least often (after boosts) goes
+// next. Lazy search keeps one pair (all / preferred successors) per
+// heuristic, as LAMA does.
+template <class Entry>
+class AlternationQueue {
+ public:
+  explicit AlternationQueue(std::size_t n) : queues_(n), priority_(n, 0) {}
+  void push(std::size_t q, const Entry& e) { queues_[q].push(e); }
+  [[nodiscard]] bool empty() const {
+    return std::all_of(queues_.begin(), queues_.end(), [](const auto& q) { return q.empty(); });
+  }
+  Entry pop() {
+    std::size_t best = queues_.size();
+    for (std::size_t q = 0; q < queues_.size(); ++q) {
+      if (queues_[q].empty()) continue;
+      if (best == queues_.size() || priority_[q] < priority_[best]) best = q;
+    }
+    ++priority_[best];
+    Entry e = queues_[best].top();
+    queues_[best].pop();
+    return e;
+  }
+  void boost(std::size_t q, long amount) { priority_[q] -= amount; }
+
+ private:
+  std::vector<std::priority_queue<Entry, std::vector<Entry>, std::greater<>>> queues_;
+  std::vector<long> priority_;
+};
+
+// Lazy greedy best-first: successors enter the queues with their parent's
+// estimates and are evaluated only when popped. With a landmark-count
+// heuristic it alternates FF and landmark queues (LAMA's first iteration);
+// preferred operators of either heuristic go to both preferred queues,
+// which get a boost whenever either heuristic reaches a new best value.
 class LazyGbfs final : public Engine {
  public:
-  LazyGbfs(const Task& task, Heuristic& h, std::optional<Cost> bound)
+  LazyGbfs(const Task& task, Heuristic& h, const LandmarkCount* lm, std::optional<Cost> bound)
       : task_(task),
         h_(h),
+        lm_(lm),
         succ_(task),
         space_(task),
         buffer_(task.numFacts()),
         bound_(bound),
-        open_(true) {}
+        open_(lm ? 4 : 2) {}
 
   Step step() override {
     if (!started_) return start();
     while (!open_.empty()) {
-      const Entry e = open_.pop();
-      const auto [key, order, parent, op] = e;
+      const auto [key, order, parent, op] = open_.pop();
       (void)key;
       (void)order;
       const Cost g = space_.node(parent).g + task_.ops[op].cost;
@@ -166,6 +199,15 @@ class LazyGbfs final : public Engine {
     return expand(id);
   }
 
+  // Landmarks accepted on the path to `id` (stored per expanded state).
+  Word* accepted(StateId id) {
+    const std::size_t w = lm_->words();
+    if (acceptedSets_.size() < (static_cast<std::size_t>(id) + 1) * w) {
+      acceptedSets_.resize((static_cast<std::size_t>(id) + 1) * w, 0);
+    }
+    return acceptedSets_.data() + static_cast<std::size_t>(id) * w;
+  }
+
   Step expand(StateId id) {
     const StateView s = space_.registry.get(id);
     const Cost h = h_.evaluate(s, &preferred_);
@@ -180,32 +222,65 @@ class LazyGbfs final : public Engine {
       return Step::Solved;
     }
     ++stats.expanded;
+    succ_.applicable(s, applicable_);
+    Cost hl = 0;
+    if (lm_) {
+      // A parent is registered before its children, so its id is smaller:
+      // sizing the storage for `id` first keeps the parent's pointer valid.
+      Word* mine = accepted(id);
+      const StateId parent = space_.node(id).parent;
+      lm_->accept(s, parent == kNoState ? nullptr : accepted(parent), mine);
+      hl = lm_->value(s, mine);
+      lm_->preferred(s, mine, applicable_, lmPreferred_);
+      for (OpId op : lmPreferred_) {
+        if (std::find(preferred_.begin(), preferred_.end(), op) == preferred_.end()) {
+          preferred_.push_back(op);
+        }
+      }
+    }
+    bool progress = false;
     if (h < bestH_) {
       bestH_ = h;
-      open_.boostPreferred();
+      progress = true;
     }
-    succ_.applicable(s, applicable_);
+    if (lm_ && hl < bestLm_) {
+      bestLm_ = hl;
+      progress = true;
+    }
+    if (progress) {
+      open_.boost(1, 1000);
+      if (lm_) open_.boost(3, 1000);
+    }
     // Preferred successors first so ties favour them.
     for (OpId op : preferred_) {
-      open_.push(Entry{h, counter_++, id, op}, true);
+      open_.push(0, Entry{h, counter_++, id, op});
+      open_.push(1, Entry{h, counter_++, id, op});
+      if (lm_) {
+        open_.push(2, Entry{hl, counter_++, id, op});
+        open_.push(3, Entry{hl, counter_++, id, op});
+      }
     }
     for (OpId op : applicable_) {
       if (std::find(preferred_.begin(), preferred_.end(), op) != preferred_.end()) continue;
-      open_.push(Entry{h, counter_++, id, op}, false);
+      open_.push(0, Entry{h, counter_++, id, op});
+      if (lm_) open_.push(2, Entry{hl, counter_++, id, op});
     }
     return Step::Continue;
   }
 
   const Task& task_;
   Heuristic& h_;
+  const LandmarkCount* lm_;
   SuccessorGenerator succ_;
   SearchSpace space_;
   StateBuffer buffer_;
   std::optional<Cost> bound_;
-  DualQueue<Entry> open_;
-  std::vector<OpId> preferred_, applicable_;
+  AlternationQueue<Entry> open_;
+  std::vector<OpId> preferred_, lmPreferred_, applicable_;
+  std::vector<Word> acceptedSets_;
   std::uint64_t counter_ = 0;
   Cost bestH_ = kInfCost;
+  Cost bestLm_ = kInfCost;
   bool started_ = false;
 };
 
@@ -416,8 +491,9 @@ SearchResult runAnytime(const Task& task, const SearchOptions& opt) {
 
   auto ffUnit = makeHeuristic("ff", task, CostType::Unit);
   auto ff = makeHeuristic("ff", task, CostType::PlusOne);
+  const auto lm = std::make_unique<LandmarkCount>(task);
   {
-    LazyGbfs gbfs(task, *ffUnit, opt.costBound);
+    LazyGbfs gbfs(task, *ffUnit, lm.get(), opt.costBound);
     const SearchStatus st = drive(gbfs, opt, "anytime/gbfs", res.stats);
     if (st == SearchStatus::Solved) {
       found(*gbfs.plan, "gbfs");
@@ -476,9 +552,11 @@ SearchResult runSingle(const Task& task, const SearchOptions& opt) {
   // Greedy searches see every operator as cost 1, as LAMA's first iteration
   // does: on cost domains (elevators) that finds plans far more reliably,
   // and the anytime planner improves cost afterwards.
-  if (p == "gbfs") {
+  std::unique_ptr<LandmarkCount> lm;
+  if (p == "gbfs" || p == "gbfs-ff") {
     h = makeHeuristic("ff", task, CostType::Unit);
-    engine = std::make_unique<LazyGbfs>(task, *h, opt.costBound);
+    if (p == "gbfs") lm = std::make_unique<LandmarkCount>(task);
+    engine = std::make_unique<LazyGbfs>(task, *h, lm.get(), opt.costBound);
   } else if (p == "eager-gbfs") {
     h = makeHeuristic("ff", task, CostType::Unit);
     EagerSearch::Config cfg;
@@ -495,11 +573,11 @@ SearchResult runSingle(const Task& task, const SearchOptions& opt) {
     cfg.pruneWithH = true;
     engine = std::make_unique<EagerSearch>(task, *h, cfg, opt.costBound);
   }
-  res.heuristic = h->name();
+  res.heuristic = h->name() + (lm ? "+lmcount" : "");
   res.status = drive(*engine, opt, p, res.stats);
   if (res.status == SearchStatus::Solved) {
     res.plan = engine->plan;
-    res.provedOptimal = h->admissible() && p != "gbfs" && p != "eager-gbfs";
+    res.provedOptimal = h->admissible() && p.rfind("astar", 0) == 0;
     if (opt.onPlan) opt.onPlan(*res.plan);
   }
   return res;

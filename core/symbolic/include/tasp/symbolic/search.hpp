@@ -2,8 +2,10 @@
 // core/symbolic searches behind one entry point, `solve`.
 //
 // Planners (by name, see plannerNames()):
-//   gbfs        lazy greedy best-first, FF heuristic, preferred operators in a
-//               boosted second queue (the satisficing default)
+//   gbfs        lazy greedy best-first alternating FF and landmark-count queues,
+//               preferred operators in boosted queues (LAMA's first iteration
+//               without its cost handling; the satisficing default)
+//   gbfs-ff     the same with FF alone
 //   eager-gbfs  eager greedy best-first, FF, preferred operators
 //   astar       A* with LM-cut (optimal); h^max on tasks with conditional effects
 //   astar-hmax  A* with h^max (optimal)
