@@ -207,17 +207,6 @@ class Exploration {
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap_;
 };
 
-bool applicableIn(const Task& task, StateView s, OpId o) {
-  const Operator& op = task.ops[o];
-  for (FactId f : op.prePos) {
-    if (!s.has(f)) return false;
-  }
-  for (FactId f : op.preNeg) {
-    if (s.has(f)) return false;
-  }
-  return true;
-}
-
 class BlindHeuristic final : public Heuristic {
  public:
   explicit BlindHeuristic(const Task& task) : task_(task) {
@@ -289,7 +278,7 @@ class RelaxedHeuristic final : public Heuristic {
     for (FactId f : touchedFacts_) factSeen_[f] = 0;
     for (OpId op : touchedOps_) {
       opMarked_[op] = 0;
-      if (preferred && applicableIn(task_, s, op)) preferred->push_back(op);
+      if (preferred && isApplicable(task_, s, op)) preferred->push_back(op);
     }
     return h;
   }

@@ -213,10 +213,9 @@ void LandmarkCount::preferred(StateView s, const Word* accepted,
     bool useful = std::any_of(op.add.begin(), op.add.end(), wanted);
     for (const auto& ce : op.conditional) {
       if (useful) break;
-      bool fires = std::all_of(ce.condPos.begin(), ce.condPos.end(),
-                               [&](FactId f) { return s.has(f); }) &&
-                   std::none_of(ce.condNeg.begin(), ce.condNeg.end(),
-                                [&](FactId f) { return s.has(f); });
+      bool fires =
+          std::all_of(ce.condPos.begin(), ce.condPos.end(), [&](FactId f) { return s.has(f); }) &&
+          std::none_of(ce.condNeg.begin(), ce.condNeg.end(), [&](FactId f) { return s.has(f); });
       useful = fires && std::any_of(ce.add.begin(), ce.add.end(), wanted);
     }
     if (useful) out.push_back(o);

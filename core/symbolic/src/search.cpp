@@ -59,6 +59,15 @@ class SearchSpace {
     if (id >= nodes.size()) nodes.resize(static_cast<std::size_t>(id) + 1);
     return nodes[id];
   }
+  // Registers the initial state with g = 0 and returns its id.
+  StateId insertInitial(const Task& task) {
+    StateBuffer init(task.numFacts());
+    for (FactId f : task.init) init.set(f);
+    bool isNew = false;
+    const StateId id = registry.insert(init.view(), isNew);
+    node(id).g = 0;
+    return id;
+  }
   Plan planTo(const Task& task, StateId goal) {
     Plan p;
     for (StateId s = goal; nodes[s].parent != kNoState; s = nodes[s].parent) {
@@ -189,13 +198,8 @@ class LazyGbfs final : public Engine {
 
   Step start() {
     started_ = true;
-    StateBuffer init(task_.numFacts());
-    for (FactId f : task_.init) init.set(f);
-    bool isNew = false;
-    const StateId id = space_.registry.insert(init.view(), isNew);
-    Node& n = space_.node(id);
-    n.g = 0;
-    n.closed = true;
+    const StateId id = space_.insertInitial(task_);
+    space_.node(id).closed = true;
     return expand(id);
   }
 
@@ -381,13 +385,9 @@ class EagerSearch final : public Engine {
 
   Step start() {
     started_ = true;
-    StateBuffer init(task_.numFacts());
-    for (FactId f : task_.init) init.set(f);
-    bool isNew = false;
-    const StateId id = space_.registry.insert(init.view(), isNew);
+    const StateId id = space_.insertInitial(task_);
     Node& n = space_.node(id);
-    n.g = 0;
-    n.h = h_.evaluate(init.view(), nullptr);
+    n.h = h_.evaluate(space_.registry.get(id), nullptr);
     ++stats.evaluated;
     if (n.h == kDeadEnd) {
       ++stats.deadEnds;

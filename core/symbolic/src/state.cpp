@@ -76,8 +76,8 @@ SuccessorGenerator::SuccessorGenerator(const Task& task) : task_(task), byFact_(
   }
 }
 
-bool SuccessorGenerator::isApplicable(StateView s, OpId o) const {
-  const Operator& op = task_.ops[o];
+bool isApplicable(const Task& task, StateView s, OpId o) {
+  const Operator& op = task.ops[o];
   for (FactId f : op.prePos) {
     if (!s.has(f)) return false;
   }
@@ -85,6 +85,10 @@ bool SuccessorGenerator::isApplicable(StateView s, OpId o) const {
     if (s.has(f)) return false;
   }
   return true;
+}
+
+bool SuccessorGenerator::isApplicable(StateView s, OpId o) const {
+  return symbolic::isApplicable(task_, s, o);
 }
 
 void SuccessorGenerator::applicable(StateView s, std::vector<OpId>& out) const {

@@ -45,11 +45,11 @@ class LandmarkCount {
   const Task& task_;
   bool goalReachable_ = true;
   std::vector<FactId> landmarks_;
-  std::vector<int> landmarkIndex_;  // fact -> index in landmarks_, or -1
-  std::vector<char> isGoal_;        // per landmark
+  std::vector<int> landmarkIndex_;                     // fact -> index in landmarks_, or -1
+  std::vector<char> isGoal_;                           // per landmark
   std::vector<std::vector<std::uint32_t>> before_;     // natural orderings: j before i
   std::vector<std::vector<std::uint32_t>> necessary_;  // greedy-necessary predecessors
-  mutable std::vector<char> needed_;  // scratch for value(); one object per search
+  mutable std::vector<char> needed_;                   // scratch for value(); one object per search
   std::size_t words_ = 1;
 };
 

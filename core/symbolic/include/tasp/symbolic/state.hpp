@@ -80,5 +80,7 @@ class SuccessorGenerator {
 };
 
 bool isGoal(const Task& task, StateView s);
+// Positive and negative preconditions of `op` hold in `s`.
+bool isApplicable(const Task& task, StateView s, OpId op);
 
 }  // namespace tasp::symbolic
