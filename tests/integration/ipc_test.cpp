@@ -27,6 +27,9 @@ struct Case {
   std::string domain, problem;
 };
 
+// Readable test parameters in gtest and ctest output.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.domain << "/" << c.problem; }
+
 // Numeric zenotravel is rejected by design (its own test below).
 std::vector<Case> allProblems() {
   std::vector<Case> out;
@@ -110,8 +113,7 @@ std::string caseName(const ::testing::TestParamInfo<Case>& info) {
 // Kept visible here and in the issue note, and checked below to still load
 // and ground; remove an entry once the planner solves it.
 const std::vector<Case> kKnownUnsolved = {
-    {"depot", "p04-instance-6.pddl"},   // > 250 s without a plan
-    {"depot", "p10-instance-22.pddl"},  // > 60 s without a plan
+    {"depot", "p04-instance-6.pddl"},  // no plan after 150 s
 };
 
 bool knownUnsolved(const Case& c) {
