@@ -3,3 +3,14 @@ include(GoogleTest)
 
 add_subdirectory(unit)
 add_subdirectory(integration)
+
+# The module dependency check itself: a clean fixture passes, a fixture with
+# a backward include and a Qt include fails naming both.
+add_test(NAME DependencyCheck.AcceptsAllowedIncludes
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}/tests/data/depcheck/good
+                 -P ${CMAKE_SOURCE_DIR}/cmake/CheckModuleDependencies.cmake)
+add_test(NAME DependencyCheck.RejectsBackwardAndQtIncludes
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}/tests/data/depcheck/bad
+                 -P ${CMAKE_SOURCE_DIR}/cmake/CheckModuleDependencies.cmake)
+set_tests_properties(DependencyCheck.RejectsBackwardAndQtIncludes PROPERTIES
+  PASS_REGULAR_EXPRESSION "qt.cpp: includes <QString>: no Qt.*up.cpp: includes <tasp/grounding/grounder.hpp>")

@@ -1,0 +1,2 @@
+// Fixture for the module dependency check: no Qt under core/.
+#include <QString>
