@@ -40,7 +40,12 @@ case "${1:-}" in
     cmake --build --preset fuzz --target pddl_fuzz plan_fuzz
     for target in pddl_fuzz plan_fuzz; do
       corpus=$(mktemp -d)
-      cp tests/data/bad/*.pddl tests/data/ipc/blocks/*.pddl tests/data/ipc/miconic-simpleadl/domain.pddl "$corpus"/
+      i=0
+      for seed in tests/data/bad/*.pddl tests/data/ipc/blocks/*.pddl \
+                  tests/data/ipc/miconic-simpleadl/domain.pddl tests/data/ipc/elevators/domain.pddl; do
+        cp "$seed" "$corpus/seed-$i.pddl"
+        i=$((i + 1))
+      done
       build/fuzz/tests/fuzz/$target -max_total_time="${TASP_FUZZ_SECONDS:-60}" -max_len=20000 \
         -rss_limit_mb=2048 -print_final_stats=1 "$corpus" 2>&1 | tail -12
       rm -rf "$corpus"
