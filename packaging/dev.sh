@@ -27,14 +27,16 @@ case "${1:-}" in
       git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror
     fi
     # 2. Debug + ASan/UBSan, -Werror: unit tests, hostile input, CLI.
+    logs=$(mktemp -d)
+    trap 'rm -rf "$logs"' EXIT
     cmake --preset ci-asan > /dev/null
     cmake --build --preset ci-asan
-    ctest --preset ci-asan
+    ctest --preset ci-asan | tee "$logs/asan.txt"
     # 3. Release, -Werror: the same suites plus the IPC sweep (solve, validate,
     #    optimal costs against Fast Downward's).
     cmake --preset ci-release > /dev/null
     cmake --build --preset ci-release
-    ctest --preset ci-release
+    ctest --preset ci-release | tee "$logs/release.txt"
     # 4. libFuzzer on the PDDL and plan parsers, briefly.
     cmake --preset fuzz > /dev/null
     cmake --build --preset fuzz --target pddl_fuzz plan_fuzz
@@ -50,7 +52,12 @@ case "${1:-}" in
         -rss_limit_mb=2048 -print_final_stats=1 "$corpus" 2>&1 | tail -12
       rm -rf "$corpus"
     done
-    echo "dev.sh: all suites passed"
+    # One closing line over both configurations (ctest stopped the script
+    # already if anything failed).
+    total=$(sed -n 's/.*tests passed, 0 tests failed out of \([0-9]*\).*/\1/p' "$logs"/*.txt |
+            awk '{s += $1} END {print s + 0}')
+    echo "dev.sh: all suites passed (ASan/UBSan and release ctest, fuzzers)"
+    echo "tests: $total passed, 0 failed"
     ;;
   *)
     sed -n '2,5p' "$0"

@@ -131,6 +131,17 @@ TEST(Cli, UnsolvableIsProved) {
   fs::remove(p);
 }
 
+#if !TASP_SANITIZED  // ASan reserves terabytes of address space: RLIMIT_AS breaks it
+TEST(Cli, MemoryLimitEndsTheRunWithItsExitCode) {
+  const CliRun r =
+      run("solve -q --planner astar-blind --memory-limit 100 " + ipc("blocks", "domain.pddl") +
+          " " + ipc("blocks", "p10-probBLOCKS-17-0.pddl"));
+  EXPECT_EQ(r.code, 21) << r.err;
+  EXPECT_NE(r.err.find("status=memory limit"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+#endif
+
 TEST(Cli, SigintCancelsARunningSearch) {
   // Blind A* on a 17-block problem runs for minutes; interrupt it.
   const pid_t pid = ::fork();
