@@ -1,8 +1,8 @@
 // Every staged IPC problem: parse, ground, solve with the satisficing default,
 // and confirm the plan with the independent validator (core/validate replays
 // it on the parsed task, sharing nothing with the grounder or the search).
-// Where Fast Downward's A*/LM-cut solved a problem with few expansions
-// (baseline.csv), our A* must find a plan of exactly that cost.
+// Where Fast Downward's A*/LM-cut solved a problem (baseline.csv), our A*
+// must find a plan of exactly that cost.
 
 #include <gtest/gtest.h>
 
@@ -153,16 +153,13 @@ TEST(IpcSet, KnownUnsolvedProblemsStillLoadAndGround) {
   }
 }
 
-// Problems FD's A*/LM-cut solved within this many expansions: small enough
-// for CI, large enough to exercise every optimal domain.
-constexpr long kOptimalExpansionCap = 30000;
-
+// Every problem FD's A*/LM-cut solved (the largest, gripper p04, takes our
+// A* about 40 s and two million expansions).
 std::vector<Case> optimalCases() {
   std::vector<Case> out;
   const auto base = optimalBaseline();
   for (const auto& c : allProblems()) {
-    auto it = base.find({c.domain, c.problem});
-    if (it != base.end() && it->second.expansions <= kOptimalExpansionCap) out.push_back(c);
+    if (base.count({c.domain, c.problem})) out.push_back(c);
   }
   return out;
 }
@@ -188,7 +185,7 @@ INSTANTIATE_TEST_SUITE_P(Ipc, IpcOptimal, ::testing::ValuesIn(optimalCases()), c
 TEST(IpcSet, CoversTheStagedDomains) {
   EXPECT_EQ(allProblems().size(), 150U);  // 15 supported domains x 10 problems
   EXPECT_EQ(solveCases().size(), 149U);
-  EXPECT_GE(optimalCases().size(), 50U);
+  EXPECT_EQ(optimalCases().size(), 69U);  // fd-astar-lmcut rows with solved = 1
 }
 
 TEST(IpcSet, NumericZenotravelIsRejectedNamingTheConstruct) {
