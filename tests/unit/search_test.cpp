@@ -112,6 +112,26 @@ TEST(Landmarks, SussmanLandmarksAndTheirCount) {
   EXPECT_NE(std::find(preferred.begin(), preferred.end(), unstack), preferred.end());
 }
 
+TEST(Landmarks, HugeTasksGoWithoutLandmarksAndStillSolve) {
+  Task t;
+  t.factNames.resize(20001);
+  for (std::size_t i = 0; i < t.factNames.size(); ++i)
+    t.factNames[i] = "(f" + std::to_string(i) + ")";
+  t.init = {0};
+  t.goalPos = {20000};
+  Operator o;
+  o.name = "(jump)";
+  o.prePos = {0};
+  o.add = {20000};
+  t.ops.push_back(o);
+  const LandmarkCount lm(t);
+  EXPECT_TRUE(lm.landmarks().empty());
+  SearchOptions so;
+  const SearchResult r = solve(t, so);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(r.plan->ops.size(), 1U);
+}
+
 TEST(Landmarks, UnreachableGoalIsReported) {
   Task t;
   t.factNames = {"(a)", "(b)"};

@@ -9,6 +9,7 @@ namespace {
 
 // Relaxed achiever: preconditions and the facts it adds.
 constexpr std::size_t kMaxOrdered = 4000;
+constexpr std::size_t kMaxLabelledFacts = 20000;
 
 struct Achiever {
   std::vector<FactId> pre;
@@ -19,6 +20,9 @@ struct Achiever {
 
 LandmarkCount::LandmarkCount(const Task& task) : task_(task) {
   const std::size_t n = task.numFacts();
+  // Labels take n^2 bits: past this size the search goes without landmarks
+  // (the heuristic is then constant and FF alone guides it).
+  if (n > kMaxLabelledFacts) return;
   const std::size_t w = (n + 63) / 64 + 1;
   std::vector<Achiever> achievers;
   for (const auto& op : task.ops) {
@@ -202,6 +206,7 @@ Cost LandmarkCount::value(StateView s, const Word* accepted) const {
 void LandmarkCount::preferred(StateView s, const Word* accepted,
                               const std::vector<OpId>& applicable, std::vector<OpId>& out) const {
   out.clear();
+  if (landmarks_.empty()) return;
   auto wanted = [&](FactId f) {
     const int i = landmarkIndex_[f];
     if (i < 0 || s.has(f)) return false;

@@ -590,6 +590,8 @@ SearchResult solve(const Task& task, const SearchOptions& options) {
   SearchResult res;
   try {
     if (!isKnownPlanner(options.planner)) {
+      // Callers check names with isKnownPlanner() (the CLI rejects them as a
+      // usage error); an unknown name here proves nothing, so no plan.
       res.status = SearchStatus::Unsolvable;
       res.planner = options.planner;
       return res;

@@ -43,8 +43,8 @@ class Budget {
 
   Budget() = default;
   static Budget unlimited() { return Budget(); }
-  // A budget of `seconds` from now (no deadline when seconds <= 0 is false:
-  // zero or negative seconds means "already exhausted").
+  // A budget ending `seconds` from now; zero or less is already exhausted.
+  // (Budget() has no deadline at all.)
   static Budget seconds(double seconds, StopToken token = {});
 
   [[nodiscard]] Budget withToken(StopToken token) const;
