@@ -13,11 +13,12 @@ case "${1:-}" in
   run)
     cmake --preset release > /dev/null
     cmake --build --preset release
-    # Main job, until the studio exists: plan a shipped example and check the
-    # plan with the independent validator.
+    # Main job, until the studio exists: plan a shipped example with the
+    # anytime planner for 10 s (each better plan is reported on stderr and
+    # written to the plan file), then check the plan with the validator.
     demo="$root/projects/classical/blocks"
-    build/release/app/cli/tasp solve "$demo/domain.pddl" "$demo/problem.pddl" \
-      --plan-file build/release/blocks.plan
+    build/release/app/cli/tasp solve --planner anytime --time-limit 10 \
+      "$demo/domain.pddl" "$demo/problem.pddl" --plan-file build/release/blocks.plan
     build/release/app/cli/tasp validate "$demo/domain.pddl" "$demo/problem.pddl" \
       build/release/blocks.plan
     ;;
