@@ -90,39 +90,6 @@ class Engine {
   SearchStats stats;
 };
 
-// Two open lists (all successors / preferred successors) that alternate;
-// progress in h boosts the preferred one, as in LAMA and FD.
-template <class Entry>
-class DualQueue {
- public:
-  explicit DualQueue(bool usePreferred) : usePreferred_(usePreferred) {}
-  void push(const Entry& e, bool preferred) {
-    queues_[0].push(e);
-    if (usePreferred_ && preferred) queues_[1].push(e);
-  }
-  bool empty() const { return queues_[0].empty() && queues_[1].empty(); }
-  Entry pop() {
-    int q = 0;
-    if (queues_[0].empty()) {
-      q = 1;
-    } else if (!queues_[1].empty()) {
-      q = priority_[1] <= priority_[0] ? 1 : 0;
-    }
-    ++priority_[q];
-    Entry e = queues_[q].top();
-    queues_[q].pop();
-    return e;
-  }
-  void boostPreferred() {
-    if (usePreferred_) priority_[1] -= 1000;
-  }
-
- private:
-  bool usePreferred_;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queues_[2];
-  long priority_[2] = {0, 0};
-};
-
 // N open lists used in turn; the one picked least often (after boosts) goes
 // next. Lazy search keeps one pair (all / preferred successors) per
 // heuristic, as LAMA does.
@@ -309,7 +276,7 @@ class EagerSearch final : public Engine {
         space_(task),
         buffer_(task.numFacts()),
         bound_(bound),
-        open_(cfg.usePreferred) {}
+        open_(cfg.usePreferred ? 2 : 1) {}
 
   Step step() override {
     if (!started_) return start();
@@ -330,7 +297,7 @@ class EagerSearch final : public Engine {
       ++stats.expanded;
       if (n.h < bestH_) {
         bestH_ = n.h;
-        open_.boostPreferred();
+        if (cfg_.usePreferred) open_.boost(1, 1000);
       }
       if (cfg_.usePreferred) {
         h_.evaluate(s, &preferred_);  // recompute for this state's preferred operators
@@ -380,7 +347,8 @@ class EagerSearch final : public Engine {
   void push(StateId id, bool preferred) {
     const Node& n = space_.node(id);
     const Cost f = cfg_.weightG * n.g + cfg_.weightH * n.h;
-    open_.push(Entry{f, n.h, counter_++, id, n.g}, preferred);
+    open_.push(0, Entry{f, n.h, counter_++, id, n.g});
+    if (preferred) open_.push(1, Entry{f, n.h, counter_++, id, n.g});
   }
 
   Step start() {
@@ -404,7 +372,7 @@ class EagerSearch final : public Engine {
   SearchSpace space_;
   StateBuffer buffer_;
   std::optional<Cost> bound_;
-  DualQueue<Entry> open_;
+  AlternationQueue<Entry> open_;
   std::vector<OpId> preferred_, applicable_;
   std::uint64_t counter_ = 0;
   Cost bestH_ = kInfCost;
