@@ -428,7 +428,6 @@ class Grounder {
         }
       }
       const Rule base = r;
-      actionRule_.push_back(static_cast<std::uint32_t>(rules_.size()));
       rules_.push_back(std::move(r));
       for (std::size_t ei = 0; ei < s.effects.size(); ++ei) {
         const EffectItem& e = s.effects[ei];
@@ -1035,7 +1034,6 @@ class Grounder {
 
   std::vector<Schema> schemas_;
   std::vector<Rule> rules_;
-  std::vector<std::uint32_t> actionRule_;
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> bodyIndex_;
 
   AtomTable atoms_;

@@ -90,6 +90,33 @@ class Engine {
   SearchStats stats;
 };
 
+// Membership marks for the preferred operators of the state being expanded:
+// constant-time lookups on the per-successor path instead of linear scans.
+class OpMarks {
+ public:
+  explicit OpMarks(std::size_t numOps) : marked_(numOps, 0) {}
+  void set(const std::vector<OpId>& ops) {
+    clear();
+    for (OpId op : ops) mark(op);
+  }
+  // Marks `op`; false when it was marked already.
+  bool mark(OpId op) {
+    if (marked_[op]) return false;
+    marked_[op] = 1;
+    list_.push_back(op);
+    return true;
+  }
+  [[nodiscard]] bool has(OpId op) const { return marked_[op] != 0; }
+  void clear() {
+    for (OpId op : list_) marked_[op] = 0;
+    list_.clear();
+  }
+
+ private:
+  std::vector<char> marked_;
+  std::vector<OpId> list_;
+};
+
 // N open lists used in turn; the one picked least often (after boosts) goes
 // next. Lazy search keeps one pair (all / preferred successors) per
 // heuristic, as LAMA does.
@@ -134,7 +161,8 @@ class LazyGbfs final : public Engine {
         space_(task),
         buffer_(task.numFacts()),
         bound_(bound),
-        open_(lm ? 4 : 2) {}
+        open_(lm ? 4 : 2),
+        isPreferred_(task.ops.size()) {}
 
   Step step() override {
     if (!started_) return start();
@@ -203,11 +231,10 @@ class LazyGbfs final : public Engine {
       lm_->accept(s, parent == kNoState ? nullptr : accepted(parent), mine);
       hl = lm_->value(s, mine);
       lm_->preferred(s, mine, applicable_, lmPreferred_);
-      for (OpId op : lmPreferred_) {
-        if (std::find(preferred_.begin(), preferred_.end(), op) == preferred_.end()) {
-          preferred_.push_back(op);
-        }
-      }
+    }
+    isPreferred_.set(preferred_);
+    for (OpId op : lmPreferred_) {
+      if (isPreferred_.mark(op)) preferred_.push_back(op);
     }
     bool progress = false;
     if (h < bestH_) {
@@ -232,7 +259,7 @@ class LazyGbfs final : public Engine {
       }
     }
     for (OpId op : applicable_) {
-      if (std::find(preferred_.begin(), preferred_.end(), op) != preferred_.end()) continue;
+      if (isPreferred_.has(op)) continue;
       open_.push(0, Entry{h, counter_++, id, op});
       if (lm_) open_.push(2, Entry{hl, counter_++, id, op});
     }
@@ -248,6 +275,7 @@ class LazyGbfs final : public Engine {
   std::optional<Cost> bound_;
   AlternationQueue<Entry> open_;
   std::vector<OpId> preferred_, lmPreferred_, applicable_;
+  OpMarks isPreferred_;
   std::vector<Word> acceptedSets_;
   std::uint64_t counter_ = 0;
   Cost bestH_ = kInfCost;
@@ -276,7 +304,8 @@ class EagerSearch final : public Engine {
         space_(task),
         buffer_(task.numFacts()),
         bound_(bound),
-        open_(cfg.usePreferred ? 2 : 1) {}
+        open_(cfg.usePreferred ? 2 : 1),
+        isPreferred_(task.ops.size()) {}
 
   Step step() override {
     if (!started_) return start();
@@ -301,6 +330,7 @@ class EagerSearch final : public Engine {
       }
       if (cfg_.usePreferred) {
         h_.evaluate(s, &preferred_);  // recompute for this state's preferred operators
+        isPreferred_.set(preferred_);
       }
       succ_.applicable(s, applicable_);
       const Cost parentG = n.g;
@@ -331,9 +361,7 @@ class EagerSearch final : public Engine {
           plan = space_.planTo(task_, sid);
           return Step::Solved;
         }
-        const bool pref = cfg_.usePreferred &&
-                          std::find(preferred_.begin(), preferred_.end(), op) != preferred_.end();
-        push(sid, pref);
+        push(sid, cfg_.usePreferred && isPreferred_.has(op));
       }
       return Step::Continue;
     }
@@ -374,6 +402,7 @@ class EagerSearch final : public Engine {
   std::optional<Cost> bound_;
   AlternationQueue<Entry> open_;
   std::vector<OpId> preferred_, applicable_;
+  OpMarks isPreferred_;
   std::uint64_t counter_ = 0;
   Cost bestH_ = kInfCost;
   bool started_ = false;
@@ -491,24 +520,16 @@ SearchResult runAnytime(const Task& task, const SearchOptions& opt) {
     }
   }
   auto admissible = makeHeuristic(optimalHeuristicName(task), task);
-  for (;;) {
-    EagerSearch::Config cfg;
-    cfg.pruneWithH = true;
-    EagerSearch astar(task, *admissible, cfg, res.plan->cost);
-    const SearchStatus st = drive(astar, opt, "anytime/astar", res.stats);
-    if (st == SearchStatus::Solved) {
-      found(*astar.plan, "A*");
-      res.provedOptimal = true;
-      res.status = SearchStatus::Solved;
-      return res;
-    }
-    if (st == SearchStatus::Unsolvable) {
-      res.provedOptimal = true;
-      res.status = SearchStatus::Solved;
-      return res;
-    }
-    return stopped(st);
-  }
+  EagerSearch::Config cfg;
+  cfg.pruneWithH = true;
+  EagerSearch astar(task, *admissible, cfg, res.plan->cost);
+  const SearchStatus st = drive(astar, opt, "anytime/astar", res.stats);
+  if (st == SearchStatus::Solved) found(*astar.plan, "A*");
+  if (st != SearchStatus::Solved && st != SearchStatus::Unsolvable) return stopped(st);
+  // A* found the cheapest plan, or proved none is cheaper than the best so far.
+  res.provedOptimal = true;
+  res.status = SearchStatus::Solved;
+  return res;
 }
 
 SearchResult runSingle(const Task& task, const SearchOptions& opt) {
