@@ -9,8 +9,14 @@ set(allowed_pddl "common")
 set(allowed_validate "common;pddl")
 set(allowed_symbolic "common")
 set(allowed_grounding "common;pddl;symbolic")
+set(allowed_scene "common")
+set(allowed_collision "common;scene")
+set(allowed_motion "common;scene;collision")
 
 set(forbidden_third_party_in_core "^(Q[A-Za-z]+|QtCore|QtGui|QtWidgets|osg[A-Za-z]*)(/|>|$)")
+# Heavy or third-party headers stay out of public headers (include/ outside
+# detail/), so users of a module neither compile them nor see their types.
+set(forbidden_in_public_headers "^(Eigen|fcl|ompl|assimp|urdf_[a-z]+|tinyxml2|yaml-cpp|nlohmann|boost)(/|\\.h|>|$)")
 
 file(GLOB module_dirs LIST_DIRECTORIES true "${SOURCE_DIR}/core/*")
 set(violations "")
@@ -31,6 +37,10 @@ foreach(dir IN LISTS module_dirs)
       file(RELATIVE_PATH rel "${SOURCE_DIR}" "${src}")
       if(header MATCHES "${forbidden_third_party_in_core}")
         string(APPEND violations "${rel}: includes <${header}>: no Qt or OpenSceneGraph under core/\n")
+      endif()
+      if(rel MATCHES "^core/[a-z_]+/include/" AND NOT rel MATCHES "/detail/"
+         AND header MATCHES "${forbidden_in_public_headers}")
+        string(APPEND violations "${rel}: includes <${header}>: third-party headers stay out of public headers\n")
       endif()
       if(header MATCHES "^tasp/([a-z_]+)/")
         set(target "${CMAKE_MATCH_1}")

@@ -12,6 +12,16 @@ packages=(
   # libraries
   libgtest-dev libgmock-dev   # unit tests (GoogleTest)
   libcli11-dev                # command-line parsing for `tasp`
+  # geometry: robots, meshes, collision, motion (issue 3)
+  liburdfdom-dev              # URDF parsing (urdfdom 3)
+  libtinyxml2-dev             # XML line numbers for URDF diagnostics
+  libassimp-dev               # STL / COLLADA / OBJ meshes
+  libeigen3-dev               # linear algebra (kept out of public headers)
+  libfcl-dev libccd-dev       # collision and distance queries
+  libompl-dev                 # sampling-based motion planning
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev  # OMPL 1.5.2 needs these explicitly
+  libyaml-cpp-dev             # scene and project files (YAML)
+  nlohmann-json3-dev          # JSON output (robot info, paths)
 )
 
 missing=()

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_subdirectory(unit)
 add_subdirectory(integration)
+add_subdirectory(benchmarks)
 
 # The module dependency check itself: a clean fixture passes, a fixture with
 # a backward include and a Qt include fails naming both.
@@ -13,4 +14,4 @@ add_test(NAME DependencyCheck.RejectsBackwardAndQtIncludes
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}/tests/data/depcheck/bad
                  -P ${CMAKE_SOURCE_DIR}/cmake/CheckModuleDependencies.cmake)
 set_tests_properties(DependencyCheck.RejectsBackwardAndQtIncludes PROPERTIES
-  PASS_REGULAR_EXPRESSION "qt.cpp: includes <QString>: no Qt.*up.cpp: includes <tasp/grounding/grounder.hpp>")
+  PASS_REGULAR_EXPRESSION "qt.cpp: includes <QString>: no Qt.*up.cpp: includes <tasp/grounding/grounder.hpp>.*heavy.hpp: includes <Eigen/Core>: third-party")

@@ -9,6 +9,8 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "geometry_commands.hpp"
+#include "tasp/motion/motion.hpp"
 #include "tasp/symbolic/search.hpp"
 
 namespace {
@@ -48,7 +50,8 @@ int main(int argc, char** argv) {
 
   CLI::App app{
       "tasp: Task and Skill Planning, headless.\n"
-      "Classical PDDL planning, plan validation and diagnostics.",
+      "Classical PDDL planning, plan validation and diagnostics; robots, scenes,\n"
+      "collision checking and motion planning.",
       "tasp"};
   app.footer(kExitCodes);
   app.set_version_flag("--version", std::string("tasp ") + TASP_VERSION);
@@ -85,6 +88,68 @@ int main(int argc, char** argv) {
   check->add_option("problem", cProblem, "PDDL problem file (optional)");
   check->footer(kExitCodes);
 
+  RobotOptions ro;
+  auto* robot = app.add_subcommand("robot", "Describe a robot: links, joints, DOF, groups, meshes");
+  robot->add_option("file", ro.file, "URDF file, or a scene file (.yaml) with --robot")->required();
+  robot->add_option("--robot", ro.robot, "Robot name inside a scene file");
+  robot->add_flag("--json", ro.json, "JSON on stdout");
+  robot->footer(kExitCodes);
+
+  auto* sceneCmd = app.add_subcommand("scene", "Scene files: check, allowed-collision matrix");
+  sceneCmd->require_subcommand(1);
+  std::string checkScene;
+  bool checkJson = false;
+  auto* sceneCheck = sceneCmd->add_subcommand(
+      "check", "Load a scene, report errors, and check the initial state for collisions");
+  sceneCheck->add_option("scene", checkScene, "Scene file (YAML)")->required();
+  sceneCheck->add_flag("--json", checkJson, "JSON summary on stdout");
+  sceneCheck->footer(kExitCodes);
+  AcmOptions ao;
+  auto* sceneAcm = sceneCmd->add_subcommand(
+      "acm",
+      "Compute a robot's allowed-collision matrix (adjacent, default, always, never) and "
+      "write it to the file its allowed_collisions: key names");
+  sceneAcm->add_option("scene", ao.scene, "Scene file (YAML)")->required();
+  sceneAcm->add_option("--robot", ao.robot, "Robot name in the scene")->required();
+  sceneAcm->add_option("--samples", ao.samples, "Random configurations to sample")
+      ->capture_default_str();
+  sceneAcm->add_option("--seed", ao.seed, "Random seed")->capture_default_str();
+  sceneAcm->add_option("--out", ao.out,
+                       "Write here instead of the scene's allowed_collisions file");
+  sceneAcm->footer(kExitCodes);
+
+  MotionOptions mo;
+  auto* motionCmd = app.add_subcommand(
+      "motion", "Plan a collision-free motion for a joint group or a mobile base");
+  motionCmd->add_option("scene", mo.scene, "Scene file (YAML)")->required();
+  motionCmd->add_option("--group", mo.group, "Joint group (a base group plans navigation)")
+      ->required();
+  motionCmd->add_option("--robot", mo.robot, "Robot name (default: the robot with that group)");
+  motionCmd
+      ->add_option("--goal", mo.goal, "Goal joint values (comma-separated), or x,y,yaw for a base")
+      ->delimiter(',');
+  motionCmd
+      ->add_option("--pose", mo.pose, "End-effector goal x,y,z[,roll,pitch,yaw] (solved by IK)")
+      ->delimiter(',');
+  motionCmd->add_option("--ee", mo.endEffector, "End effector for --pose (default: the group's)");
+  std::string motionPlanners;
+  for (const auto& n : tasp::motion::plannerNames())
+    motionPlanners += (motionPlanners.empty() ? "" : ", ") + n;
+  motionCmd->add_option("--planner", mo.planner, "Joint planner: " + motionPlanners)
+      ->check(CLI::IsMember(tasp::motion::plannerNames()))
+      ->capture_default_str();
+  motionCmd->add_option("--time-limit", mo.timeLimit, "Seconds (0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  motionCmd->add_option("--seed", mo.seed, "Random seed")->capture_default_str();
+  motionCmd->add_option("--resolution", mo.resolution,
+                        "Collision-check step along motions, rad or m (default 0.02)");
+  motionCmd->add_option(
+      "--set", mo.set,
+      "Start-state joint value ROBOT/JOINT=VALUE (repeatable), e.g. d1/hinge=1.57");
+  motionCmd->add_option("--out", mo.out, "Write the result and path as JSON (schema tasp.path/1)");
+  motionCmd->footer(kExitCodes);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -102,6 +167,16 @@ int main(int argc, char** argv) {
     if (*solve) return runSolve(so, stop.token());
     if (*validate) return runValidate(vDomain, vProblem, vPlan);
     if (*check) return runCheck(cDomain, cProblem);
+    if (*robot) return runRobot(ro);
+    if (*sceneCheck) return runSceneCheck(checkScene, checkJson);
+    if (*sceneAcm) return runSceneAcm(ao);
+    if (*motionCmd) {
+      if (mo.goal.empty() == mo.pose.empty()) {
+        std::cerr << "tasp: error: give exactly one of --goal and --pose\n";
+        return kUsageError;
+      }
+      return runMotion(mo, stop.token());
+    }
   } catch (const std::bad_alloc&) {
     std::cerr << "tasp: error: out of memory\n";
     return kMemoryLimit;

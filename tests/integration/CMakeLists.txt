@@ -15,3 +15,12 @@ if(NOT TASP_SANITIZE)
   target_compile_definitions(ipc_test PRIVATE TASP_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
   gtest_discover_tests(ipc_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1500 LABELS ipc)
 endif()
+
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(geometry_cli_test geometry_cli_test.cpp)
+target_link_libraries(geometry_cli_test PRIVATE tasp_build_flags GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(geometry_cli_test PRIVATE TASP_CLI="$<TARGET_FILE:tasp>"
+                                                     TASP_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
+                                                     TASP_PROJECTS="${CMAKE_SOURCE_DIR}/projects")
+add_dependencies(geometry_cli_test tasp)
+gtest_discover_tests(geometry_cli_test DISCOVERY_TIMEOUT 60)

@@ -15,38 +15,16 @@
 #include <sstream>
 #include <thread>
 
+#include "cli_run.hpp"
+
 namespace {
 
+using tasp::test::CliRun;
+using tasp::test::kData;
+using tasp::test::kTasp;
+using tasp::test::run;
+using tasp::test::slurp;
 namespace fs = std::filesystem;
-const std::string kTasp = TASP_CLI;
-const fs::path kData = TASP_TEST_DATA;
-
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-CliRun run(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path();
-  const std::string tag = std::to_string(::getpid());
-  const fs::path out = dir / ("tasp-cli-" + tag + ".out"), err = dir / ("tasp-cli-" + tag + ".err");
-  const std::string cmd = kTasp + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
 
 std::string ipc(const std::string& domain, const std::string& file) {
   return (kData / "ipc" / domain / file).string();

@@ -1,0 +1,44 @@
+#pragma once
+// `tasp robot`, `tasp scene check|acm` and `tasp motion`: the geometric
+// commands (issue 3). Results on stdout, diagnostics and summaries on stderr.
+
+#include <string>
+#include <vector>
+
+#include "tasp/common/budget.hpp"
+
+namespace tasp::cli {
+
+struct RobotOptions {
+  std::string file;   // a URDF, or a scene file with --robot
+  std::string robot;  // robot name inside a scene file
+  bool json = false;
+};
+int runRobot(const RobotOptions& o);
+
+int runSceneCheck(const std::string& scene, bool json);
+
+struct AcmOptions {
+  std::string scene, robot, out;
+  std::size_t samples = 2000;
+  unsigned long long seed = 1;
+};
+int runSceneAcm(const AcmOptions& o);
+
+struct MotionOptions {
+  std::string scene;
+  std::string robot;  // default: the robot that has the group
+  std::string group;
+  std::vector<double> goal;  // joint values, or x y yaw for a base group
+  std::vector<double> pose;  // x y z [roll pitch yaw] for --ee
+  std::string endEffector;
+  std::string planner = "rrtconnect";
+  double timeLimit = 10;
+  unsigned long long seed = 1;
+  std::string out;  // path JSON
+  double resolution = 0;
+  std::vector<std::string> set;  // ROBOT/JOINT=VALUE: start-state joint values
+};
+int runMotion(const MotionOptions& o, const StopToken& stop);
+
+}  // namespace tasp::cli

@@ -1,0 +1,58 @@
+#pragma once
+// Private to core/collision: the state a CollisionWorld shares between its
+// calls. Only .cpp files of this module include it (it names FCL types).
+#include <fcl/geometry/collision_geometry.h>
+
+#include <memory>
+#include <mutex>
+#include <shared_mutex>
+#include <vector>
+
+#include "tasp/collision/collision.hpp"
+
+namespace tasp::collision {
+
+struct Context;
+
+// One collision geometry of one body.
+struct Element {
+  BodyId body;
+  scene::Transform origin;  // in the link or object frame
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+};
+
+struct CollisionWorld::Impl {
+  Impl(std::shared_ptr<const scene::Scene> scene, Options options);
+  ~Impl();
+
+  std::shared_ptr<const scene::Scene> scene;
+  Options options;
+  std::vector<Element> elements;
+  std::vector<std::vector<int>> robotElements;              // per robot
+  std::vector<std::vector<std::vector<int>>> linkElements;  // per robot, per link
+  std::vector<std::vector<int>> objectElements;             // per object
+  std::vector<std::vector<std::pair<int, int>>> selfPairs;  // per robot, element pairs
+  std::vector<std::vector<std::vector<bool>>> descendants;  // per robot: [a][b] = b is under a
+
+  // Links that are never checked against each other whatever the matrix
+  // says: the same rigid body, or one joint apart.
+  [[nodiscard]] bool linksExempt(int robot, int a, int b) const;
+  [[nodiscard]] bool pairExempt(const void* frame, int a, int b) const;
+  [[nodiscard]] std::string bodyName(const BodyId& b) const;
+
+  void run(const scene::SceneState& state, const CollisionQuery& query, CollisionReport* report,
+           DistanceReport* distance) const;
+
+  // FCL's CollisionObject constructor recomputes the *shared* geometry's
+  // local bounding box (zeroing its radius first), so building a context
+  // while another thread queries the same geometry is a data race. New
+  // contexts are built under the exclusive lock; every query holds the
+  // shared lock while it uses a context.
+  mutable std::shared_mutex geometryMutex;
+  std::unique_ptr<Context> acquire() const;
+  void release(std::unique_ptr<Context> context) const;
+  mutable std::mutex poolMutex;
+  mutable std::vector<std::unique_ptr<Context>> pool;
+};
+
+}  // namespace tasp::collision

@@ -1,0 +1,142 @@
+// Mesh loading through assimp. The loader decides which importer may read a
+// file (by extension and by its first bytes) before assimp sees it, so only
+// the STL, COLLADA and OBJ importers are ever used.
+#include "tasp/scene/mesh.hpp"
+
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <assimp/Importer.hpp>
+#include <cctype>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+namespace tasp::scene {
+
+namespace {
+
+enum class Format { Stl, Collada, Obj, Unsupported };
+
+Format formatOf(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".stl") return Format::Stl;
+  if (ext == ".dae") return Format::Collada;
+  if (ext == ".obj") return Format::Obj;
+  return Format::Unsupported;
+}
+
+std::string readPrefix(const std::string& path, std::size_t n) {
+  std::ifstream in(path, std::ios::binary);
+  std::string s(n, '\0');
+  in.read(s.data(), static_cast<std::streamsize>(n));
+  s.resize(static_cast<std::size_t>(in.gcount()));
+  return s;
+}
+
+// Returns "" when the file's content matches its format, else why not.
+std::string sniff(Format format, const std::string& path, std::uintmax_t size) {
+  const std::string head = readPrefix(path, 4096);
+  switch (format) {
+    case Format::Stl: {
+      if (size >= 84) {
+        std::uint32_t count = 0;
+        std::memcpy(&count, head.data() + 80, 4);
+        if (size == 84 + 50 * static_cast<std::uintmax_t>(count))
+          return count == 0 ? "mesh has no triangles" : "";
+      }
+      std::size_t i = 0;
+      while (i < head.size() && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
+      if (head.compare(i, 5, "solid") == 0 && head.find('\0') == std::string::npos) return "";
+      if (size >= 84) return "binary STL header does not match the file size";
+      return "not an STL file";
+    }
+    case Format::Collada:
+      if (head.find("<COLLADA") != std::string::npos) return "";
+      return "no <COLLADA> element at the start of the file";
+    case Format::Obj:
+      if (head.find('\0') == std::string::npos) return "";
+      return "an OBJ file must be text";
+    case Format::Unsupported: break;
+  }
+  return "unsupported mesh format (expected .stl, .dae or .obj)";
+}
+
+}  // namespace
+
+MeshLoadResult loadMesh(const std::string& path, const MeshLimits& limits) {
+  auto fail = [&](const std::string& why) {
+    return MeshLoadResult{nullptr, "mesh '" + path + "': " + why};
+  };
+  const Format format = formatOf(path);
+  if (format == Format::Unsupported)
+    return fail("unsupported mesh format (expected .stl, .dae or .obj)");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return fail("file not found");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) return fail("cannot read file size: " + ec.message());
+  if (size == 0) return fail("file is empty");
+  if (size > limits.maxFileBytes)
+    return fail("file is " + std::to_string(size) + " bytes, over the limit of " +
+                std::to_string(limits.maxFileBytes));
+  if (std::string why = sniff(format, path, size); !why.empty()) return fail(why);
+
+  Assimp::Importer importer;
+  // ROS convention: COLLADA <up_axis> is ignored (projects/models/README.md).
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  // Points and lines carry no volume; drop them rather than fail.
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices |
+                                  aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+  if (scene == nullptr) return fail(std::string("cannot import: ") + importer.GetErrorString());
+
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->sourcePath = std::filesystem::absolute(path, ec).lexically_normal().string();
+  std::size_t triangles = 0;
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) triangles += scene->mMeshes[i]->mNumFaces;
+  if (triangles > limits.maxTriangles)
+    return fail(std::to_string(triangles) + " triangles, over the limit of " +
+                std::to_string(limits.maxTriangles));
+  mesh->triangles.reserve(triangles);
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    const aiMesh* m = scene->mMeshes[i];
+    const auto base = static_cast<std::uint32_t>(mesh->vertices.size());
+    for (unsigned v = 0; v < m->mNumVertices; ++v) {
+      const aiVector3D& p = m->mVertices[v];
+      const Vec3 q{p.x, p.y, p.z};
+      if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+        return fail("vertex " + std::to_string(v) + " is not a finite number");
+      mesh->vertices.push_back(q);
+    }
+    for (unsigned f = 0; f < m->mNumFaces; ++f) {
+      const aiFace& face = m->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      mesh->triangles.push_back(
+          {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+    }
+  }
+  if (mesh->triangles.empty()) return fail("mesh has no triangles");
+  return {std::move(mesh), {}};
+}
+
+MeshLoadResult MeshCache::load(const std::string& resolvedPath) {
+  {
+    std::lock_guard lock(mutex_);
+    if (auto it = loaded_.find(resolvedPath); it != loaded_.end()) return it->second;
+  }
+  // Import outside the lock: two threads may import the same file once each,
+  // which is harmless; the first result stored wins.
+  MeshLoadResult result = loadMesh(resolvedPath, limits_);
+  std::lock_guard lock(mutex_);
+  return loaded_.emplace(resolvedPath, std::move(result)).first->second;
+}
+
+}  // namespace tasp::scene

@@ -1,0 +1,8 @@
+# Benchmarks print figures; they assert nothing and are not CTest tests.
+# Build Release: cmake --preset release && cmake --build build/release --target geometry_bench
+find_package(fcl REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+add_executable(geometry_bench geometry_bench.cpp)
+target_link_libraries(geometry_bench PRIVATE tasp_build_flags tasp::motion tasp::collision tasp::scene
+                      fcl Eigen3::Eigen)
+target_compile_definitions(geometry_bench PRIVATE TASP_MODELS="${CMAKE_SOURCE_DIR}/projects/models")

@@ -1,0 +1,2 @@
+// Fixture for the module dependency check: no Eigen in a public header.
+#include <Eigen/Core>

@@ -1,0 +1,192 @@
+// `tasp robot`, `tasp scene check|acm` and `tasp motion` as a user runs them,
+// on the shipped scenes in projects/scenes and on broken input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_run.hpp"
+
+namespace {
+
+using tasp::test::CliRun;
+using tasp::test::kData;
+using tasp::test::run;
+using tasp::test::slurp;
+namespace fs = std::filesystem;
+const fs::path kProjects = TASP_PROJECTS;
+
+std::string models(const std::string& rel) { return (kProjects / "models" / rel).string(); }
+std::string scenes(const std::string& rel) { return (kProjects / "scenes" / rel).string(); }
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("tasp-geo-cli-" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+
+}  // namespace
+
+TEST(GeometryCli, RobotDescribesTheUrdf) {
+  const CliRun r = run("robot " + models("franka_panda/panda.urdf"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("links 12, joints 11, dof 8"), std::string::npos) << r.out;
+  EXPECT_NE(
+      r.out.find(
+          "panda_finger_joint2  prismatic  panda_hand -> panda_rightfinger  [0, 0.04]  mimics "
+          "panda_finger_joint1"),
+      std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("meshes/visual/link0.dae (20483 triangles)"), std::string::npos) << r.out;
+}
+
+TEST(GeometryCli, RobotJsonHasGroupsFromAScene) {
+  const CliRun r = run("robot " + scenes("spot_two_rooms.yaml") + " --robot spot --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["dof"], 19);
+  EXPECT_EQ(j["links"].size(), 22u);
+  ASSERT_EQ(j["groups"].size(), 2u);
+  EXPECT_EQ(j["groups"][0]["name"], "base");
+  EXPECT_EQ(j["groups"][1]["joints"].size(), 6u);
+  EXPECT_EQ(j["end_effectors"][0]["link"], "arm_link_wr1");
+  EXPECT_GT(j["triangles"]["collision"].get<int>(), 0);
+}
+
+TEST(GeometryCli, RobotErrorsAreLocated) {
+  const fs::path bad = scratch("bad.urdf");
+  std::ofstream(bad)
+      << "<robot name=\"r\">\n  <link name=\"a\">\n    <visual><geometry>"
+         "<mesh filename=\"meshes/none.stl\"/></geometry></visual>\n  </link>\n</robot>\n";
+  const CliRun r = run("robot " + bad.string());
+  EXPECT_EQ(r.code, 31);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  const std::string resolved = (bad.parent_path() / "meshes/none.stl").string();
+  EXPECT_NE(
+      r.err.find(bad.string() + ":3:1: error: link 'a': mesh '" + resolved + "': file not found"),
+      std::string::npos)
+      << r.err;
+  std::ofstream(bad) << "<robot name=\"r\"><link name=\"a\"></robot>";
+  const CliRun xml = run("robot " + bad.string());
+  EXPECT_EQ(xml.code, 31);
+  EXPECT_NE(xml.err.find(bad.string() + ":1:1: error: malformed XML"), std::string::npos)
+      << xml.err;
+  EXPECT_EQ(run("robot /nonexistent.urdf").code, 31);
+  EXPECT_EQ(run("robot").code, 30);
+}
+
+TEST(GeometryCli, SceneCheckAcceptsTheShippedScenes) {
+  for (const char* s : {"iiwa_table.yaml", "spot_two_rooms.yaml"}) {
+    const CliRun r = run("scene check " + scenes(s));
+    EXPECT_EQ(r.code, 0) << s << "\n" << r.err;
+    EXPECT_NE(r.err.find("initial state collision-free"), std::string::npos) << r.err;
+  }
+  const CliRun j = run("scene check " + scenes("spot_two_rooms.yaml") + " --json");
+  ASSERT_EQ(j.code, 0);
+  const auto js = nlohmann::json::parse(j.out);
+  EXPECT_EQ(js["robots"][1]["name"], "d1");
+  EXPECT_EQ(js["robots"][1]["articulated"], true);
+  EXPECT_TRUE(js["initial_contacts"].empty());
+}
+
+TEST(GeometryCli, SceneCheckReportsLocatedErrorsAndInitialCollisions) {
+  const fs::path bad = scratch("bad_scene.yaml");
+  std::ofstream(bad) << "objects:\n  - name: b\n    box: [1, 1]\n    colour: red\n";
+  const CliRun r = run("scene check " + bad.string());
+  EXPECT_EQ(r.code, 31);
+  EXPECT_NE(r.err.find(bad.string() + ":3:10: error:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(bad.string() + ":4:5: error: unknown key `colour`"), std::string::npos)
+      << r.err;
+  // Collision-free geometry placed into the robot: an error naming the pair.
+  const fs::path hit = scratch("hit_scene.yaml");
+  std::ofstream(hit)
+      << "robots:\n  - name: iiwa\n    urdf: " << models("kuka_iiwa7/iiwa7.urdf")
+      << "\nobjects:\n  - name: block\n    pose: {xyz: [0, 0, 0.6]}\n    box: [0.3, 0.3, 0.1]\n";
+  const CliRun h = run("scene check " + hit.string());
+  EXPECT_EQ(h.code, 31);
+  EXPECT_NE(h.err.find("the initial state is in collision: iiwa/iiwa_link_"), std::string::npos)
+      << h.err;
+  EXPECT_NE(h.err.find(" vs block"), std::string::npos) << h.err;
+}
+
+TEST(GeometryCli, SceneAcmWritesTheMatrixTheSceneThenUses) {
+  const fs::path dir = scratch("acm");
+  fs::create_directories(dir);
+  const fs::path scene = dir / "panda.yaml";
+  std::ofstream(scene) << "robots:\n  - name: panda\n    urdf: "
+                       << models("franka_panda/panda.urdf")
+                       << "\n    allowed_collisions: panda.acm.yaml\n";
+  std::ofstream(dir / "panda.acm.yaml") << "robot: panda\npairs: []\n";
+  // All-zero joints: the Panda touches itself (projects/models/README.md).
+  const CliRun before = run("scene check " + scene.string());
+  EXPECT_EQ(before.code, 31);
+  EXPECT_NE(before.err.find("panda/panda_link5 vs panda/panda_link7"), std::string::npos)
+      << before.err;
+  const CliRun acm = run("scene acm " + scene.string() + " --robot panda --samples 200");
+  ASSERT_EQ(acm.code, 0) << acm.err;
+  EXPECT_NE(acm.out.find("written to " + (dir / "panda.acm.yaml").string()), std::string::npos)
+      << acm.out;
+  EXPECT_NE(acm.out.find("default 3"), std::string::npos) << acm.out;
+  const std::string written = slurp(dir / "panda.acm.yaml");
+  EXPECT_NE(written.find("[panda_link5, panda_link7, default]"), std::string::npos) << written;
+  const CliRun after = run("scene check " + scene.string());
+  EXPECT_EQ(after.code, 0) << after.err;
+}
+
+TEST(GeometryCli, MotionPlansTheArmAndWritesThePath) {
+  const fs::path out = scratch("arm_path.json");
+  const CliRun r =
+      run("motion " + scenes("iiwa_table.yaml") +
+          " --group arm --pose 0.5,-0.3,0.8,3.14159,0,0 --seed 3 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("path: "), std::string::npos);
+  EXPECT_NE(r.err.find("status=success"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(j["schema"], "tasp.path/1");
+  EXPECT_EQ(j["status"], "success");
+  EXPECT_EQ(j["variables"].size(), 7u);
+  ASSERT_GE(j["waypoints"].size(), 2u);
+  EXPECT_EQ(j["waypoints"].size(), j["times"].size());
+  // Same seed, same path.
+  const fs::path again = scratch("arm_path2.json");
+  ASSERT_EQ(run("motion " + scenes("iiwa_table.yaml") +
+                " --group arm --pose 0.5,-0.3,0.8,3.14159,0,0 --seed 3 --out " + again.string())
+                .code,
+            0);
+  EXPECT_EQ(nlohmann::json::parse(slurp(again))["waypoints"], j["waypoints"]);
+}
+
+TEST(GeometryCli, MotionNavigatesThroughTheOpenDoorOnly) {
+  const CliRun closed =
+      run("motion " + scenes("spot_two_rooms.yaml") + " --group base --goal 2,0,0");
+  EXPECT_EQ(closed.code, 10) << closed.err;
+  EXPECT_NE(closed.err.find("blocked by d1/panel"), std::string::npos) << closed.err;
+  const fs::path out = scratch("base_path.json");
+  const CliRun open = run("motion " + scenes("spot_two_rooms.yaml") +
+                          " --group base --goal 2,0,0 --set d1/hinge=1.57 --out " + out.string());
+  ASSERT_EQ(open.code, 0) << open.err;
+  const auto j = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(j["variables"], (nlohmann::json{"base_x", "base_y", "base_yaw"}));
+  EXPECT_EQ(j["waypoints"].back(), (nlohmann::json{2.0, 0.0, 0.0}));
+}
+
+TEST(GeometryCli, MotionBadRequestsAreClearErrors) {
+  const std::string s = scenes("iiwa_table.yaml");
+  const CliRun group = run("motion " + s + " --group legs --goal 0");
+  EXPECT_EQ(group.code, 31);
+  EXPECT_NE(group.err.find("unknown group `legs` (groups: iiwa/arm)"), std::string::npos)
+      << group.err;
+  const CliRun limits = run("motion " + s + " --group arm --goal 0,0,0,3,0,0,0");
+  EXPECT_EQ(limits.code, 31);
+  EXPECT_NE(limits.err.find("outside its limits"), std::string::npos) << limits.err;
+  EXPECT_EQ(run("motion " + s + " --group arm").code, 30);  // neither --goal nor --pose
+  EXPECT_EQ(run("motion " + s + " --group arm --goal 0 --planner kpiece").code, 30);
+  const CliRun far = run("motion " + s + " --group arm --pose 3,0,1");
+  EXPECT_EQ(far.code, 10);
+  EXPECT_NE(far.err.find("status=no_ik"), std::string::npos) << far.err;
+  const CliRun set = run("motion " + scenes("spot_two_rooms.yaml") +
+                         " --group base --goal 2,0,0 --set d1/hinge=9");
+  EXPECT_EQ(set.code, 31);
+  EXPECT_NE(set.err.find("outside the limits [0, 1.9]"), std::string::npos) << set.err;
+}
