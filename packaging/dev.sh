@@ -38,15 +38,20 @@ case "${1:-}" in
     cmake --preset ci-release > /dev/null
     cmake --build --preset ci-release
     ctest --preset ci-release | tee "$logs/release.txt"
-    # 4. libFuzzer on the PDDL and plan parsers, briefly.
+    # 4. libFuzzer on the PDDL, plan, URDF and scene parsers, briefly.
     cmake --preset fuzz > /dev/null
-    cmake --build --preset fuzz --target pddl_fuzz plan_fuzz
-    for target in pddl_fuzz plan_fuzz; do
+    cmake --build --preset fuzz --target pddl_fuzz plan_fuzz urdf_fuzz scene_fuzz
+    for target in pddl_fuzz plan_fuzz urdf_fuzz scene_fuzz; do
       corpus=$(mktemp -d)
+      case $target in
+        urdf_fuzz) seeds=$(find projects/models -name '*.urdf') ;;
+        scene_fuzz) seeds=$(find tests/data/scenes projects/scenes -name '*.yaml') ;;
+        *) seeds="tests/data/bad/*.pddl tests/data/ipc/blocks/*.pddl
+                  tests/data/ipc/miconic-simpleadl/domain.pddl tests/data/ipc/elevators/domain.pddl" ;;
+      esac
       i=0
-      for seed in tests/data/bad/*.pddl tests/data/ipc/blocks/*.pddl \
-                  tests/data/ipc/miconic-simpleadl/domain.pddl tests/data/ipc/elevators/domain.pddl; do
-        cp "$seed" "$corpus/seed-$i.pddl"
+      for seed in $seeds; do
+        cp "$seed" "$corpus/seed-$i"
         i=$((i + 1))
       done
       build/fuzz/tests/fuzz/$target -max_total_time="${TASP_FUZZ_SECONDS:-60}" -max_len=20000 \

@@ -5,4 +5,5 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 add_executable(geometry_bench geometry_bench.cpp)
 target_link_libraries(geometry_bench PRIVATE tasp_build_flags tasp::motion tasp::collision tasp::scene
                       fcl Eigen3::Eigen)
-target_compile_definitions(geometry_bench PRIVATE TASP_MODELS="${CMAKE_SOURCE_DIR}/projects/models")
+target_compile_definitions(geometry_bench PRIVATE TASP_MODELS="${CMAKE_SOURCE_DIR}/projects/models"
+                                                   TASP_PROJECTS="${CMAKE_SOURCE_DIR}/projects")

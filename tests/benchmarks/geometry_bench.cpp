@@ -24,6 +24,7 @@
 #include "tasp/collision/collision.hpp"
 #include "tasp/motion/motion.hpp"
 #include "tasp/scene/robot.hpp"
+#include "tasp/scene/scene_file.hpp"
 
 using namespace tasp;
 using namespace tasp::scene;
@@ -310,6 +311,46 @@ void reachBenchmark(const std::shared_ptr<Scene>& s0, std::size_t seeds) {
       "iiwa reach around wall", ok, seeds, percentile(times, 0.5), percentile(times, 0.9));
 }
 
+// Spot from the west room to 50 seeded collision-free goals in the east
+// room of projects/scenes/spot_two_rooms.yaml, door open.
+void navigationBenchmark(std::size_t queries) {
+  MeshCache cache;
+  auto loaded = loadScene(std::string(TASP_PROJECTS) + "/scenes/spot_two_rooms.yaml", cache);
+  if (!loaded.scene) {
+    std::fprintf(stderr, "%s", loaded.diagnostics.formatAll().c_str());
+    return;
+  }
+  auto s = loaded.scene;
+  collision::CollisionWorld world(s);
+  SceneState st(s);
+  const int door = *s->findRobot("d1");
+  st.setVariable(door, 0, std::numbers::pi / 2);
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> ux(0.8, 3.4), uy(-3.4, 3.4), uyaw(-std::numbers::pi, std::numbers::pi);
+  std::vector<double> times, lengths;
+  std::size_t ok = 0, tried = 0;
+  while (tried < queries) {
+    const double x = ux(rng), y = uy(rng), yaw = uyaw(rng);
+    SceneState at = st;
+    at.setBasePose(0, Transform::planar(x, y, yaw, st.basePose(0).translation.z));
+    if (world.check(at).collision) continue;
+    ++tried;
+    motion::NavigationRequest req;
+    req.robot = 0;
+    req.goalX = x;
+    req.goalY = y;
+    req.goalYaw = yaw;
+    auto r = motion::navigate(world, st, req, Budget::seconds(10));
+    times.push_back(r.planningSeconds);
+    if (r.status == motion::MotionStatus::Success) {
+      ++ok;
+      lengths.push_back(r.path.length());
+    }
+  }
+  std::printf("%-28s %zu/%zu solved, planning time median %.3f s, p90 %.3f s (grid A* 5 cm + full checks)\n",
+              "spot through the door", ok, tried, percentile(times, 0.5), percentile(times, 0.9));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -325,5 +366,6 @@ int main(int argc, char** argv) {
   selfCollisionRate(meshCell, n / 4);
   ikBenchmark(meshCell, quick ? 50 : 200);
   reachBenchmark(meshCell, quick ? 10 : 50);
+  navigationBenchmark(quick ? 10 : 50);
   return 0;
 }

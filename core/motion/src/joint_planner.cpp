@@ -133,6 +133,20 @@ class LeadingVariablesProjection : public ob::ProjectionEvaluator {
   unsigned dims_;
 };
 
+// The joint space. OMPL's RealVectorStateSpace registers a random linear
+// projection when it is set up; with Debian's OMPL 1.5.2 and Eigen 3.4 that
+// object's Eigen storage is allocated and freed with different alignment
+// rules (AddressSanitizer reports a free of memory not from malloc; the
+// developers' notes report an Eigen assertion). We register our own
+// projection instead, so OMPL's is never built.
+class JointSpace : public ob::RealVectorStateSpace {
+ public:
+  using ob::RealVectorStateSpace::RealVectorStateSpace;
+  void registerProjections() override {
+    registerDefaultProjection(std::make_shared<LeadingVariablesProjection>(this));
+  }
+};
+
 void silenceOmpl() {
   static std::once_flag once;
   std::call_once(once, [] { ompl::msg::noOutputHandler(); });
@@ -231,7 +245,7 @@ MotionResult planJoints(const collision::CollisionWorld& world, const scene::Sce
 
   silenceOmpl();
   const auto n = static_cast<unsigned>(vars.size());
-  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  auto space = std::make_shared<JointSpace>(n);
   ob::RealVectorBounds bounds(n);
   for (unsigned k = 0; k < n; ++k) {
     const auto& var = model.variables()[static_cast<std::size_t>(vars[k])];
@@ -242,7 +256,6 @@ MotionResult planJoints(const collision::CollisionWorld& world, const scene::Sce
   auto rng = std::make_shared<std::mt19937_64>(request.seed);
   space->setStateSamplerAllocator(
       [rng](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, rng); });
-  space->registerDefaultProjection(std::make_shared<LeadingVariablesProjection>(space.get()));
 
   og::SimpleSetup setup(space);
   auto si = setup.getSpaceInformation();
