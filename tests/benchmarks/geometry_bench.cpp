@@ -326,7 +326,8 @@ void navigationBenchmark(std::size_t queries) {
   const int door = *s->findRobot("d1");
   st.setVariable(door, 0, std::numbers::pi / 2);
   std::mt19937_64 rng(21);
-  std::uniform_real_distribution<double> ux(0.8, 3.4), uy(-3.4, 3.4), uyaw(-std::numbers::pi, std::numbers::pi);
+  std::uniform_real_distribution<double> ux(0.8, 3.4), uy(-3.4, 3.4),
+      uyaw(-std::numbers::pi, std::numbers::pi);
   std::vector<double> times, lengths;
   std::size_t ok = 0, tried = 0;
   while (tried < queries) {
@@ -347,8 +348,10 @@ void navigationBenchmark(std::size_t queries) {
       lengths.push_back(r.path.length());
     }
   }
-  std::printf("%-28s %zu/%zu solved, planning time median %.3f s, p90 %.3f s (grid A* 5 cm + full checks)\n",
-              "spot through the door", ok, tried, percentile(times, 0.5), percentile(times, 0.9));
+  std::printf(
+      "%-28s %zu/%zu solved, planning time median %.3f s, p90 %.3f s (grid A* 5 cm + full "
+      "checks)\n",
+      "spot through the door", ok, tried, percentile(times, 0.5), percentile(times, 0.9));
 }
 
 }  // namespace

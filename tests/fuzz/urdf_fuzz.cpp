@@ -14,7 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (r.robot) {
     // Whatever loads must be usable: FK over the neutral configuration.
     std::vector<tasp::scene::Transform> poses;
-    r.robot->forwardKinematics(tasp::scene::Transform::identity(), r.robot->neutralConfiguration(), poses);
+    r.robot->forwardKinematics(tasp::scene::Transform::identity(), r.robot->neutralConfiguration(),
+                               poses);
   }
   return 0;
 }
