@@ -21,6 +21,18 @@ case "${1:-}" in
       "$demo/domain.pddl" "$demo/problem.pddl" --plan-file build/release/blocks.plan
     build/release/app/cli/tasp validate "$demo/domain.pddl" "$demo/problem.pddl" \
       build/release/blocks.plan
+    # The geometric layer on the shipped scenes: the iiwa moves its hand from
+    # the left to the right half of the table around the wall; Spot is
+    # refused by the closed door (naming it, exit 10 expected), then walks
+    # through it open. Paths are written as JSON under build/release.
+    tasp=build/release/app/cli/tasp
+    scenes="$root/projects/scenes"
+    $tasp scene check "$scenes/iiwa_table.yaml"
+    $tasp motion "$scenes/iiwa_table.yaml" --group arm --pose 0.5,-0.3,0.8,3.14159,0,0 \
+      --out build/release/iiwa_path.json
+    $tasp motion "$scenes/spot_two_rooms.yaml" --group base --goal 2,0,0 || test $? -eq 10
+    $tasp motion "$scenes/spot_two_rooms.yaml" --group base --goal 2,0,0 --set d1/hinge=1.57 \
+      --out build/release/spot_path.json
     ;;
   test)
     # 1. Formatting and the module dependency check (also part of every build).

@@ -365,8 +365,10 @@ int runMotion(const MotionOptions& o, const StopToken& stop) {
     const std::string who = assignment.substr(0, slash),
                       joint = assignment.substr(slash + 1, eq - slash - 1);
     const auto r = sc->findRobot(who);
-    const auto var =
-        r ? sc->robots[static_cast<std::size_t>(*r)].model->findVariable(joint) : std::nullopt;
+    int var = -1;
+    if (r)
+      if (auto found = sc->robots[static_cast<std::size_t>(*r)].model->findVariable(joint))
+        var = *found;
     double value = 0;
     try {
       std::size_t used = 0;
@@ -377,19 +379,19 @@ int runMotion(const MotionOptions& o, const StopToken& stop) {
                 << ": the value is not a number\n";
       return kUsageError;
     }
-    if (!var) {
+    if (var < 0) {
       std::cerr << "tasp: error: --set " << tasp::quoted(assignment) << ": no joint variable "
                 << tasp::quoted(joint) << " on " << tasp::quoted(who) << "\n";
       return kInputError;
     }
     const auto& v =
-        sc->robots[static_cast<std::size_t>(*r)].model->variables()[static_cast<std::size_t>(*var)];
+        sc->robots[static_cast<std::size_t>(*r)].model->variables()[static_cast<std::size_t>(var)];
     if (!std::isfinite(value) || (!v.continuous && (value < v.lower || value > v.upper))) {
       std::cerr << "tasp: error: --set " << tasp::quoted(assignment) << ": outside the limits ["
                 << v.lower << ", " << v.upper << "]\n";
       return kInputError;
     }
-    state.setVariable(*r, *var, value);
+    state.setVariable(*r, var, value);
   }
   const Budget budget = (o.timeLimit > 0 ? Budget::seconds(o.timeLimit) : Budget()).withToken(stop);
 
