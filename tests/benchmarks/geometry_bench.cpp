@@ -160,18 +160,6 @@ void collisionThroughput(const char* label, const std::shared_ptr<Scene>& s, std
   collision::CollisionQuery q;
   q.selfCollision = false;   // raw FCL below does robot vs environment only
   q.reportContacts = false;  // and names nothing
-  // Warm up both (first use builds the context).
-  (void)world.check(states[0], q);
-  auto t0 = Clock::now();
-  std::size_t oursHits = 0;
-  for (const auto& st : states) oursHits += world.check(st, q).collision ? 1 : 0;
-  const double ours = seconds(t0);
-  collision::CollisionQuery named = q;
-  named.reportContacts = true;
-  t0 = Clock::now();
-  for (const auto& st : states) (void)world.check(st, named);
-  const double oursNamed = seconds(t0);
-
   // Raw FCL: the same geometry, broadphase tree over the environment.
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> env;
   fcl::DynamicAABBTreeCollisionManagerd manager;
@@ -194,22 +182,39 @@ void collisionThroughput(const char* label, const std::shared_ptr<Scene>& s, std
       parts.push_back({static_cast<int>(l), g.origin,
                        std::make_unique<fcl::CollisionObjectd>(rawGeometry(g.shape))});
   std::vector<Transform> poses;
-  t0 = Clock::now();
-  std::size_t rawHits = 0;
-  for (const auto& qv : configs) {
-    m.forwardKinematics(s->robots[0].basePose, qv, poses);
-    RawData d;
-    for (auto& p : parts) {
-      p.obj->setTransform(toFcl(poses[static_cast<std::size_t>(p.link)] * p.origin));
-      p.obj->computeAABB();
+  collision::CollisionQuery named = q;
+  named.reportContacts = true;
+
+  // The machine is noisy: alternate the three loops five times and keep
+  // each one's fastest run.
+  (void)world.check(states[0], q);  // the first use builds the context
+  double ours = 1e9, oursNamed = 1e9, raw = 1e9;
+  std::size_t oursHits = 0, rawHits = 0;
+  for (int rep = 0; rep < 5; ++rep) {
+    auto t0 = Clock::now();
+    oursHits = 0;
+    for (const auto& st : states) oursHits += world.check(st, q).collision ? 1 : 0;
+    ours = std::min(ours, seconds(t0));
+    t0 = Clock::now();
+    for (const auto& st : states) (void)world.check(st, named);
+    oursNamed = std::min(oursNamed, seconds(t0));
+    t0 = Clock::now();
+    rawHits = 0;
+    for (const auto& qv : configs) {
+      m.forwardKinematics(s->robots[0].basePose, qv, poses);
+      RawData d;
+      for (auto& p : parts) {
+        p.obj->setTransform(toFcl(poses[static_cast<std::size_t>(p.link)] * p.origin));
+        p.obj->computeAABB();
+      }
+      for (auto& p : parts) {
+        manager.collide(p.obj.get(), &d, rawCallback);
+        if (d.hit) break;
+      }
+      rawHits += d.hit ? 1 : 0;
     }
-    for (auto& p : parts) {
-      manager.collide(p.obj.get(), &d, rawCallback);
-      if (d.hit) break;
-    }
-    rawHits += d.hit ? 1 : 0;
+    raw = std::min(raw, seconds(t0));
   }
-  const double raw = seconds(t0);
   std::printf(
       "%-24s ours %8.0f checks/s  raw FCL %8.0f checks/s  overhead %+5.1f %%  "
       "(with named pairs: %8.0f/s)  %zu configs, %zu/%zu in collision\n",

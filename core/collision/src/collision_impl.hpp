@@ -25,6 +25,7 @@ struct CollisionWorld::Impl {
   Impl(std::shared_ptr<const scene::Scene> scene, Options options);
   ~Impl();
 
+  const std::uint64_t id;  // process-wide, for per-thread context slots
   std::shared_ptr<const scene::Scene> scene;
   Options options;
   std::vector<Element> elements;
@@ -40,6 +41,8 @@ struct CollisionWorld::Impl {
   [[nodiscard]] bool pairExempt(const void* frame, int a, int b) const;
   [[nodiscard]] std::string bodyName(const BodyId& b) const;
 
+  // Marks each element active, environment or ignored for a query.
+  void assignRoles(const scene::SceneState& state, const CollisionQuery& query, Context& ctx) const;
   void run(const scene::SceneState& state, const CollisionQuery& query, CollisionReport* report,
            DistanceReport* distance) const;
 

@@ -11,6 +11,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -78,12 +79,36 @@ struct Context {
   std::vector<int> activeElements;
   std::vector<std::pair<int, int>> holder;
   std::vector<bool> robotIgnored, objectIgnored, objectActive;
+  // What assignRoles() last computed, and for which query shape.
+  bool rolesValid = false;
+  std::uint64_t rolesObjectsVersion = 0;
+  bool rolesIgnoreMovable = false;
+  std::size_t activeBodies = 0;
 };
+
+namespace {
+// Each thread keeps the context it used last, so a thread that checks one
+// world over and over takes no lock for it. Worlds are told apart by a
+// process-wide id (an address could be reused by a later world). A context
+// left here by a world that is gone holds only its own FCL objects and
+// shared geometry, and is dropped when the thread ends or another world
+// takes the slot.
+struct ThreadSlot {
+  std::uint64_t world = 0;
+  std::unique_ptr<Context> context;
+};
+thread_local ThreadSlot tSlot;
+
+std::uint64_t nextWorldId() {
+  static std::atomic<std::uint64_t> counter{0};
+  return counter.fetch_add(1, std::memory_order_relaxed) + 1;
+}
+}  // namespace
 
 CollisionWorld::Impl::~Impl() = default;
 
 CollisionWorld::Impl::Impl(std::shared_ptr<const scene::Scene> sceneIn, Options opts)
-    : scene(std::move(sceneIn)), options(opts) {
+    : id(nextWorldId()), scene(std::move(sceneIn)), options(opts) {
   std::map<std::pair<const scene::TriangleMesh*, std::array<double, 3>>,
            std::shared_ptr<fcl::CollisionGeometryd>>
       meshCache;
@@ -170,6 +195,7 @@ std::string CollisionWorld::Impl::bodyName(const BodyId& b) const {
 }
 
 std::unique_ptr<Context> CollisionWorld::Impl::acquire() const {
+  if (tSlot.world == id && tSlot.context) return std::move(tSlot.context);
   {
     std::lock_guard lock(poolMutex);
     if (!pool.empty()) {
@@ -189,6 +215,11 @@ std::unique_ptr<Context> CollisionWorld::Impl::acquire() const {
 }
 
 void CollisionWorld::Impl::release(std::unique_ptr<Context> c) const {
+  if (!tSlot.context || tSlot.world == id) {
+    tSlot.world = id;
+    tSlot.context = std::move(c);
+    return;
+  }
   std::lock_guard lock(poolMutex);
   pool.push_back(std::move(c));
 }
@@ -315,6 +346,57 @@ bool aabbOverlap(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b)
 
 }  // namespace
 
+void CollisionWorld::Impl::assignRoles(const scene::SceneState& state, const CollisionQuery& query,
+                                       Context& ctx) const {
+  const auto& sc = *scene;
+  const std::size_t nRobots = sc.robots.size();
+  const std::size_t nObjects = sc.objects.size();
+  auto& robotIgnored = ctx.robotIgnored;
+  auto& objectIgnored = ctx.objectIgnored;
+  auto& objectActive = ctx.objectActive;
+  robotIgnored.assign(nRobots, false);
+  objectIgnored.assign(nObjects, false);
+  for (int r : query.ignoredRobots)
+    if (r >= 0 && static_cast<std::size_t>(r) < nRobots)
+      robotIgnored[static_cast<std::size_t>(r)] = true;
+  for (int o : query.ignoredObjects)
+    if (o >= 0 && static_cast<std::size_t>(o) < nObjects)
+      objectIgnored[static_cast<std::size_t>(o)] = true;
+  ctx.holder.assign(nObjects, {-1, -1});
+  objectActive.assign(nObjects, false);
+  for (std::size_t o = 0; o < nObjects; ++o) {
+    if (const auto& at = state.attachment(static_cast<int>(o))) {
+      ctx.holder[o] = {at->robot, at->link};
+      if (!robotIgnored[static_cast<std::size_t>(at->robot)]) objectActive[o] = true;
+    } else if (query.ignoreMovableObjects && sc.objects[o].movable) {
+      objectIgnored[o] = true;
+    }
+  }
+  for (int o : query.extraActiveObjects)
+    if (o >= 0 && static_cast<std::size_t>(o) < nObjects)
+      objectActive[static_cast<std::size_t>(o)] = true;
+
+  ctx.role.assign(elements.size(), Ignored);
+  for (std::size_t r = 0; r < nRobots; ++r) {
+    if (robotIgnored[r]) continue;
+    const Role role = sc.robots[r].articulated ? Environment : Active;
+    for (int e : robotElements[r]) ctx.role[static_cast<std::size_t>(e)] = role;
+  }
+  for (std::size_t o = 0; o < nObjects; ++o) {
+    if (objectIgnored[o]) continue;
+    for (int e : objectElements[o])
+      ctx.role[static_cast<std::size_t>(e)] = objectActive[o] ? Active : Environment;
+  }
+
+  std::size_t activeBodies = 0;
+  for (std::size_t r = 0; r < nRobots; ++r)
+    if (!robotIgnored[r] && !sc.robots[r].articulated && !robotElements[r].empty()) ++activeBodies;
+  for (std::size_t o = 0; o < nObjects; ++o)
+    if (objectActive[o] && !objectIgnored[o] && !objectElements[o].empty()) ++activeBodies;
+
+  ctx.activeBodies = activeBodies;
+}
+
 void CollisionWorld::Impl::run(const scene::SceneState& state, const CollisionQuery& query,
                                CollisionReport* report, DistanceReport* dist) const {
   auto ctxOwner = acquire();
@@ -338,40 +420,20 @@ void CollisionWorld::Impl::run(const scene::SceneState& state, const CollisionQu
   auto& robotIgnored = ctx.robotIgnored;
   auto& objectIgnored = ctx.objectIgnored;
   auto& objectActive = ctx.objectActive;
-  robotIgnored.assign(nRobots, false);
-  objectIgnored.assign(nObjects, false);
-  for (int r : query.ignoredRobots)
-    if (r >= 0 && static_cast<std::size_t>(r) < nRobots)
-      robotIgnored[static_cast<std::size_t>(r)] = true;
-  for (int o : query.ignoredObjects)
-    if (o >= 0 && static_cast<std::size_t>(o) < nObjects)
-      objectIgnored[static_cast<std::size_t>(o)] = true;
-  f.holder.assign(nObjects, {-1, -1});
+  // Who is active, environment or ignored depends on the query's lists and
+  // on the attachments only; a plain query on an unchanged object table (a
+  // planner checking configurations) reuses the last answer.
+  const bool plainQuery = query.ignoredObjects.empty() && query.ignoredRobots.empty() &&
+                          query.extraActiveObjects.empty();
+  if (!(plainQuery && ctx.rolesValid && ctx.rolesObjectsVersion == state.objectsVersion() &&
+        ctx.rolesIgnoreMovable == query.ignoreMovableObjects)) {
+    assignRoles(state, query, ctx);
+    ctx.rolesValid = plainQuery;
+    ctx.rolesObjectsVersion = state.objectsVersion();
+    ctx.rolesIgnoreMovable = query.ignoreMovableObjects;
+  }
   f.activeElements.clear();
-  objectActive.assign(nObjects, false);
-  for (std::size_t o = 0; o < nObjects; ++o) {
-    if (const auto& at = state.attachment(static_cast<int>(o))) {
-      f.holder[o] = {at->robot, at->link};
-      if (!robotIgnored[static_cast<std::size_t>(at->robot)]) objectActive[o] = true;
-    } else if (query.ignoreMovableObjects && sc.objects[o].movable) {
-      objectIgnored[o] = true;
-    }
-  }
-  for (int o : query.extraActiveObjects)
-    if (o >= 0 && static_cast<std::size_t>(o) < nObjects)
-      objectActive[static_cast<std::size_t>(o)] = true;
-
-  f.role.assign(elements.size(), Ignored);
-  for (std::size_t r = 0; r < nRobots; ++r) {
-    if (robotIgnored[r]) continue;
-    const Role role = sc.robots[r].articulated ? Environment : Active;
-    for (int e : robotElements[r]) f.role[static_cast<std::size_t>(e)] = role;
-  }
-  for (std::size_t o = 0; o < nObjects; ++o) {
-    if (objectIgnored[o]) continue;
-    for (int e : objectElements[o])
-      f.role[static_cast<std::size_t>(e)] = objectActive[o] ? Active : Environment;
-  }
+  const std::size_t activeBodies = ctx.activeBodies;
 
   // Poses of active elements: always fresh.
   for (std::size_t r = 0; r < nRobots; ++r) {
@@ -452,8 +514,9 @@ void CollisionWorld::Impl::run(const scene::SceneState& state, const CollisionQu
       }
     }
   }
-  // 2. Active bodies against each other (different bodies only).
-  for (std::size_t i = 0; i < f.activeElements.size() && !f.done; ++i)
+  // 2. Active bodies against each other (different bodies only; nothing
+  //    to do when only one body is active).
+  for (std::size_t i = 0; activeBodies > 1 && i < f.activeElements.size() && !f.done; ++i)
     for (std::size_t j = i + 1; j < f.activeElements.size() && !f.done; ++j) {
       const int a = f.activeElements[i], b = f.activeElements[j];
       if (pairExempt(&f, a, b)) continue;
