@@ -351,6 +351,9 @@ void navigationBenchmark(std::size_t queries) {
     if (r.status == motion::MotionStatus::Success) {
       ++ok;
       lengths.push_back(r.path.length());
+    } else {
+      std::printf("  not solved: goal (%.2f, %.2f, %.2f): %s: %s\n", x, y, yaw,
+                  motion::statusName(r.status), r.message.c_str());
     }
   }
   std::printf(
