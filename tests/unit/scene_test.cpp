@@ -387,3 +387,26 @@ TEST(SceneState, CopyOnWriteAndAttachments) {
   a.setVariable(0, 3, 0);
   EXPECT_NEAR(a.objectPose(0).translation.x, -0.56, 1e-9);  // left where it was
 }
+
+TEST(RobotLoader, LoopsAreRejectedBeforeUrdfdomSeesThem) {
+  auto self = loadText(R"(<robot name="r">
+  <link name="a"/>
+  <joint name="j" type="fixed"><parent link="a"/><child link="a"/></joint>
+</robot>)");
+  EXPECT_FALSE(self.robot);
+  EXPECT_EQ(firstError(self), "test.urdf:3:1: error: joint 'j': link 'a' cannot be its own parent");
+  auto loop = loadText(R"(<robot name="r">
+  <link name="a"/><link name="b"/>
+  <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+  <joint name="ba" type="fixed"><parent link="b"/><child link="a"/></joint>
+</robot>)");
+  EXPECT_FALSE(loop.robot);
+  EXPECT_NE(firstError(loop).find("the links form a loop"), std::string::npos) << firstError(loop);
+  auto twoParents = loadText(R"(<robot name="r">
+  <link name="a"/><link name="b"/><link name="c"/>
+  <joint name="ac" type="fixed"><parent link="a"/><child link="c"/></joint>
+  <joint name="bc" type="fixed"><parent link="b"/><child link="c"/></joint>
+</robot>)");
+  EXPECT_EQ(firstError(twoParents),
+            "test.urdf:4:1: error: joint 'bc': link 'c' already has parent joint 'ac'");
+}

@@ -207,6 +207,8 @@ class Loader {
                                    " joints are not supported (declare the robot `mobile` in the "
                                    "scene for a planar base)");
       }
+      std::string ends[2];
+      int slot = 0;
       for (const char* role : {"parent", "child"}) {
         const auto* r = e->FirstChildElement(role);
         const char* link = r ? r->Attribute("link") : nullptr;
@@ -216,7 +218,36 @@ class Loader {
         } else if (!links_.count(link)) {
           error(r->GetLineNum(),
                 std::string("joint '") + name + "': unknown " + role + " link '" + link + "'");
+        } else {
+          ends[slot] = link;
         }
+        ++slot;
+      }
+      if (ends[0].empty() || ends[1].empty()) continue;
+      // The links must form a tree before urdfdom sees them: its model holds
+      // links by shared pointers, and a loop would never be freed.
+      if (ends[0] == ends[1]) {
+        error(e->GetLineNum(),
+              std::string("joint '") + name + "': link '" + ends[0] + "' cannot be its own parent");
+      } else if (auto it = parentOf_.find(ends[1]); it != parentOf_.end()) {
+        error(e->GetLineNum(), std::string("joint '") + name + "': link '" + ends[1] +
+                                   "' already has parent joint '" + it->second.second + "'");
+      } else {
+        parentOf_[ends[1]] = {ends[0], name};
+      }
+    }
+    // A loop of parents (a child of b, b child of a) never reaches a root.
+    for (const auto& [link, parent] : parentOf_) {
+      std::string cur = link;
+      std::size_t steps = 0;
+      while (parentOf_.count(cur) && steps <= parentOf_.size()) {
+        cur = parentOf_.at(cur).first;
+        ++steps;
+      }
+      if (steps > parentOf_.size()) {
+        error(joints_[parent.second].line,
+              "joint '" + parent.second + "': the links form a loop through '" + link + "'");
+        break;
       }
     }
   }
@@ -407,6 +438,7 @@ class Loader {
   int robotLine_ = 1;
   std::map<std::string, LinkXml> links_;
   std::map<std::string, JointXml> joints_;
+  std::map<std::string, std::pair<std::string, std::string>> parentOf_;  // child -> (parent, joint)
 };
 
 }  // namespace
