@@ -651,3 +651,42 @@ TEST_F(Navigation, SceneFileTwoRoomsWithMap) {
 }
 
 }  // namespace
+
+// The shipped two-room scene (full-size door, Spot standing), door open, a
+// goal diagonally across the doorway next to the cabinet. Planned with the
+// circle alone, the smoothed path crosses the 1 m doorway at about 55
+// degrees, where 1.2 m of Spot does not fit; the heading lattice with Spot's
+// rectangle finds headings that fit, and turns where there is room.
+TEST(NavigationShippedScene, DiagonalGoalThroughTheDoorway) {
+  scene::MeshCache meshes;
+  auto loaded =
+      scene::loadScene(std::string(TASP_MODELS) + "/../scenes/spot_two_rooms.yaml", meshes);
+  ASSERT_TRUE(loaded.scene) << loaded.diagnostics.formatAll();
+  collision::CollisionWorld world(loaded.scene);
+  scene::SceneState state(loaded.scene);
+  const int door = *loaded.scene->findRobot("d1");
+  state.setVariable(door, 0, kPi / 2);
+  motion::NavigationRequest req;
+  req.robot = 0;
+  req.goalX = 2.73;
+  req.goalY = 2.69;
+  req.goalYaw = -2.89;
+  const auto r = motion::navigate(world, state, req, Budget::seconds(30));
+  std::printf("  shipped scene, diagonal goal: %s; %s\n", motion::statusName(r.status),
+              r.message.c_str());
+  ASSERT_EQ(r.status, MotionStatus::Success) << r.message;
+  EXPECT_NE(r.message.find("heading lattice"), std::string::npos) << r.message;
+  const auto& last = r.path.waypoints.back();
+  EXPECT_DOUBLE_EQ(last[0], 2.73);
+  EXPECT_DOUBLE_EQ(last[1], 2.69);
+  EXPECT_NEAR(std::remainder(last[2] - (-2.89), 2 * kPi), 0, 1e-9);
+  const double z = state.basePose(0).translation.z;
+  scene::SceneState s = state;
+  bool crossed = false;
+  for (const auto& p : densePath(r.path, 0.02)) {
+    s.setBasePose(0, scene::Transform::planar(p[0], p[1], p[2], z));
+    ASSERT_FALSE(world.inCollision(s)) << "at (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+    if (std::abs(p[0]) < 0.05) crossed = true;
+  }
+  EXPECT_TRUE(crossed);
+}
