@@ -77,7 +77,7 @@ TEST(GeometryCli, RobotErrorsAreLocated) {
 }
 
 TEST(GeometryCli, SceneCheckAcceptsTheShippedScenes) {
-  for (const char* s : {"iiwa_table.yaml", "spot_two_rooms.yaml"}) {
+  for (const char* s : {"iiwa_table.yaml", "spot_two_rooms.yaml", "dual_iiwa_table.yaml"}) {
     const CliRun r = run("scene check " + scenes(s));
     EXPECT_EQ(r.code, 0) << s << "\n" << r.err;
     EXPECT_NE(r.err.find("initial state collision-free"), std::string::npos) << r.err;
@@ -155,6 +155,20 @@ TEST(GeometryCli, MotionPlansTheArmAndWritesThePath) {
                 .code,
             0);
   EXPECT_EQ(nlohmann::json::parse(slurp(again))["waypoints"], j["waypoints"]);
+}
+
+TEST(GeometryCli, MotionPlansEachArmOfTheDualIiwa) {
+  for (const char* arm : {"left", "right"}) {
+    const std::string y = std::string(arm) == "left" ? "0.35" : "-0.35";
+    const fs::path out = scratch(std::string(arm) + "_arm.json");
+    const CliRun r = run("motion " + scenes("dual_iiwa_table.yaml") + " --group " + arm +
+                         "_arm --pose 0.55," + y + ",0.8,3.14159,0,0 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << arm << ": " << r.err;
+    const auto j = nlohmann::json::parse(slurp(out));
+    EXPECT_EQ(j["robot"], "dual");
+    EXPECT_EQ(j["variables"][0], std::string(arm) + "_iiwa_joint_1");
+    EXPECT_EQ(j["variables"].size(), 7u);
+  }
 }
 
 TEST(GeometryCli, MotionNavigatesThroughTheOpenDoorOnly) {
