@@ -249,6 +249,12 @@ TEST(Mesh, BadMeshesAreErrorsWithReasons) {
   writeFile(d / "notxml.dae", "this is not collada");
   writeFile(d / "shape.ply", "ply\n");
   writeFile(d / "big.obj", std::string(2048, '#'));
+  // A PLY file named .obj: assimp's own dispatch would hand it to its PLY
+  // importer; the loader gives it to the OBJ importer only, which refuses it.
+  writeFile(d / "ply.obj",
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+            "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
 
   EXPECT_NE(loadMesh((d / "empty.stl").string()).error.find("file is empty"), std::string::npos);
   EXPECT_NE(loadMesh((d / "zero.stl").string()).error.find("no triangles"), std::string::npos);
@@ -258,6 +264,9 @@ TEST(Mesh, BadMeshesAreErrorsWithReasons) {
   EXPECT_NE(loadMesh((d / "shape.ply").string()).error.find("unsupported mesh format"),
             std::string::npos);
   EXPECT_NE(loadMesh((d / "missing.stl").string()).error.find("file not found"), std::string::npos);
+  const auto ply = loadMesh((d / "ply.obj").string());
+  EXPECT_FALSE(ply.mesh);
+  EXPECT_NE(ply.error.find("cannot import: OBJ:"), std::string::npos) << ply.error;
   MeshLimits small;
   small.maxFileBytes = 1024;
   EXPECT_NE(loadMesh((d / "big.obj").string(), small).error.find("over the limit of 1024"),

@@ -1,10 +1,10 @@
 // Mesh loading through assimp. The loader decides which importer may read a
-// file (by extension and by its first bytes) before assimp sees it, so only
-// the STL, COLLADA and OBJ importers are ever used.
+// file (by extension and by its first bytes) and calls that importer
+// directly, so only the STL, COLLADA and OBJ importers are ever used.
 #include "tasp/scene/mesh.hpp"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/config.h>
-#include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
@@ -87,41 +87,70 @@ MeshLoadResult loadMesh(const std::string& path, const MeshLimits& limits) {
                 std::to_string(limits.maxFileBytes));
   if (std::string why = sniff(format, path, size); !why.empty()) return fail(why);
 
+  // The importer for the format is called directly, so no other assimp
+  // importer can ever see the file (assimp's ReadFile would try every
+  // importer by content when the expected one declines a file). The
+  // post-processing we need (node transforms applied, polygons as
+  // triangles) is done below, with every index checked.
   Assimp::Importer importer;
   // ROS convention: COLLADA <up_axis> is ignored (projects/models/README.md).
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  // Points and lines carry no volume; drop them rather than fail.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
-                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices |
-                                  aiProcess_SortByPType | aiProcess_ValidateDataStructure);
-  if (scene == nullptr) return fail(std::string("cannot import: ") + importer.GetErrorString());
+  const char* extension = format == Format::Stl       ? ".stl"
+                          : format == Format::Collada ? ".dae"
+                                                      : ".obj";
+  Assimp::BaseImporter* reader = importer.GetImporter(extension);
+  if (reader == nullptr) return fail(std::string("assimp has no importer for ") + extension);
+  reader->SetupProperties(&importer);
+  const std::unique_ptr<aiScene> scene(reader->ReadFile(&importer, path, importer.GetIOHandler()));
+  if (!scene) return fail("cannot import: " + reader->GetErrorText());
 
   auto mesh = std::make_shared<TriangleMesh>();
   mesh->sourcePath = std::filesystem::absolute(path, ec).lexically_normal().string();
   std::size_t triangles = 0;
-  for (unsigned i = 0; i < scene->mNumMeshes; ++i) triangles += scene->mMeshes[i]->mNumFaces;
-  if (triangles > limits.maxTriangles)
-    return fail(std::to_string(triangles) + " triangles, over the limit of " +
-                std::to_string(limits.maxTriangles));
-  mesh->triangles.reserve(triangles);
-  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
-    const aiMesh* m = scene->mMeshes[i];
-    const auto base = static_cast<std::uint32_t>(mesh->vertices.size());
-    for (unsigned v = 0; v < m->mNumVertices; ++v) {
-      const aiVector3D& p = m->mVertices[v];
-      const Vec3 q{p.x, p.y, p.z};
-      if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
-        return fail("vertex " + std::to_string(v) + " is not a finite number");
-      mesh->vertices.push_back(q);
+  // Every mesh a node names, with the node's accumulated transform.
+  struct Pending {
+    const aiNode* node;
+    aiMatrix4x4 parent;
+    std::size_t depth;
+  };
+  std::vector<Pending> stack;
+  if (scene->mRootNode) stack.push_back({scene->mRootNode, aiMatrix4x4(), 0});
+  std::size_t nodes = 0;
+  while (!stack.empty()) {
+    const Pending p = stack.back();
+    stack.pop_back();
+    if (++nodes > 1'000'000 || p.depth > 1000)
+      return fail("node hierarchy is too large or too deep");
+    const aiMatrix4x4 world = p.parent * p.node->mTransformation;
+    for (unsigned k = 0; k < p.node->mNumMeshes; ++k) {
+      const unsigned index = p.node->mMeshes[k];
+      if (index >= scene->mNumMeshes || scene->mMeshes[index] == nullptr)
+        return fail("a node names mesh " + std::to_string(index) + " that does not exist");
+      const aiMesh* m = scene->mMeshes[index];
+      const auto base = static_cast<std::uint32_t>(mesh->vertices.size());
+      for (unsigned v = 0; v < m->mNumVertices; ++v) {
+        const aiVector3D q = world * m->mVertices[v];
+        if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+          return fail("vertex " + std::to_string(v) + " is not a finite number");
+        mesh->vertices.push_back({q.x, q.y, q.z});
+      }
+      for (unsigned f = 0; f < m->mNumFaces; ++f) {
+        const aiFace& face = m->mFaces[f];
+        for (unsigned i = 0; i < face.mNumIndices; ++i)
+          if (face.mIndices[i] >= m->mNumVertices)
+            return fail("face " + std::to_string(f) + " names a vertex that does not exist");
+        // Points and lines carry no volume; polygons become triangle fans.
+        for (unsigned i = 2; i < face.mNumIndices; ++i) {
+          if (++triangles > limits.maxTriangles)
+            return fail("more than " + std::to_string(limits.maxTriangles) +
+                        " triangles, over the limit of " + std::to_string(limits.maxTriangles));
+          mesh->triangles.push_back(
+              {base + face.mIndices[0], base + face.mIndices[i - 1], base + face.mIndices[i]});
+        }
+      }
     }
-    for (unsigned f = 0; f < m->mNumFaces; ++f) {
-      const aiFace& face = m->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      mesh->triangles.push_back(
-          {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
-    }
+    for (unsigned c = 0; c < p.node->mNumChildren; ++c)
+      if (p.node->mChildren[c]) stack.push_back({p.node->mChildren[c], world, p.depth + 1});
   }
   if (mesh->triangles.empty()) return fail("mesh has no triangles");
   return {std::move(mesh), {}};
