@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "exit_codes.hpp"
+#include "files.hpp"
 #include "tasp/grounding/grounder.hpp"
 #include "tasp/pddl/load.hpp"
 #include "tasp/pddl/parser.hpp"
@@ -33,22 +34,6 @@ long peakMemoryKb() {
 }
 
 void printDiagnostics(const Diagnostics& d) { std::cerr << d.formatAll(); }
-
-// Writes through a temporary file and a rename, so a crash or a kill while
-// writing never leaves a truncated plan behind.
-bool writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return false;
-    out << text;
-    out.flush();
-    if (!out) return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  return !ec;
-}
 
 // Loads and reports; returns an exit code when the input is unusable.
 std::optional<int> loadOrFail(const pddl::LoadedTask& t, bool needProblem) {

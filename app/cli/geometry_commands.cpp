@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "exit_codes.hpp"
+#include "files.hpp"
 #include "tasp/collision/collision.hpp"
 #include "tasp/motion/motion.hpp"
 #include "tasp/scene/robot.hpp"
@@ -27,20 +28,6 @@ using scene::RobotModel;
 bool isSceneFile(const std::string& path) {
   const auto ext = std::filesystem::path(path).extension().string();
   return ext == ".yaml" || ext == ".yml";
-}
-
-bool writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return false;
-    out << text;
-    out.flush();
-    if (!out) return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  return !ec;
 }
 
 std::shared_ptr<const scene::Scene> loadSceneOrReport(const std::string& path,

@@ -103,26 +103,32 @@ struct RobotExtent {
   bool any = false;
 };
 
-RobotExtent robotExtent(const SceneState& state, int robot) {
-  RobotExtent e;
+// Calls f(p) for the hull points of every collision element of a robot, and
+// of the objects it holds, in a state.
+template <class F>
+void forEachRobotHullPoint(const SceneState& state, int robot, F&& f) {
   const auto& sc = state.scene();
-  const Vec3 base = state.basePose(robot).translation;
-  auto visit = [&](Vec3 p) {
-    e.any = true;
-    e.radius = std::max(e.radius, std::hypot(p.x - base.x, p.y - base.y));
-    e.top = std::max(e.top, p.z);
-  };
   std::vector<Transform> poses;
   state.linkPoses(robot, poses);
   const auto& links = sc.robots[static_cast<std::size_t>(robot)].model->links();
   for (std::size_t l = 0; l < links.size(); ++l)
-    for (const auto& g : links[l].collisions) forEachHullPoint(g, poses[l], visit);
+    for (const auto& g : links[l].collisions) forEachHullPoint(g, poses[l], f);
   for (std::size_t o = 0; o < sc.objects.size(); ++o) {
     const auto& at = state.attachment(static_cast<int>(o));
     if (!at || at->robot != robot) continue;
     const Transform pose = state.objectPose(static_cast<int>(o));
-    for (const auto& g : sc.objects[o].geometry) forEachHullPoint(g, pose, visit);
+    for (const auto& g : sc.objects[o].geometry) forEachHullPoint(g, pose, f);
   }
+}
+
+RobotExtent robotExtent(const SceneState& state, int robot) {
+  RobotExtent e;
+  const Vec3 base = state.basePose(robot).translation;
+  forEachRobotHullPoint(state, robot, [&](Vec3 p) {
+    e.any = true;
+    e.radius = std::max(e.radius, std::hypot(p.x - base.x, p.y - base.y));
+    e.top = std::max(e.top, p.z);
+  });
   return e;
 }
 
@@ -612,26 +618,14 @@ struct Footprint {
 
 Footprint baseFootprint(const SceneState& state, int robot, double margin) {
   Footprint f{kInf, -kInf, kInf, -kInf, 0, 0};
-  const auto& sc = state.scene();
   const Transform toBase = state.basePose(robot).inverse();
-  auto visit = [&](Vec3 p) {
+  forEachRobotHullPoint(state, robot, [&](Vec3 p) {
     const Vec3 b = toBase * p;
     f.x0 = std::min(f.x0, b.x);
     f.x1 = std::max(f.x1, b.x);
     f.y0 = std::min(f.y0, b.y);
     f.y1 = std::max(f.y1, b.y);
-  };
-  std::vector<Transform> poses;
-  state.linkPoses(robot, poses);
-  const auto& links = sc.robots[static_cast<std::size_t>(robot)].model->links();
-  for (std::size_t l = 0; l < links.size(); ++l)
-    for (const auto& g : links[l].collisions) forEachHullPoint(g, poses[l], visit);
-  for (std::size_t o = 0; o < sc.objects.size(); ++o) {
-    const auto& at = state.attachment(static_cast<int>(o));
-    if (!at || at->robot != robot) continue;
-    for (const auto& g : sc.objects[o].geometry)
-      forEachHullPoint(g, state.objectPose(static_cast<int>(o)), visit);
-  }
+  });
   if (f.x0 > f.x1) return {};
   f.x0 -= margin;
   f.x1 += margin;
