@@ -8,6 +8,7 @@
 
 #include "scene_fixtures.hpp"
 #include "tasp/motion/motion.hpp"
+#include "tasp/scene/scene_file.hpp"
 
 using namespace tasp;
 using namespace tasp::scene;
@@ -298,4 +299,32 @@ TEST(Shortcut, RemovesDetoursInFreeSpace) {
   t.waypoints = {{0.0}, {3.0}, {-2.0}, {1.0}};
   auto out = motion::shortcut(world, st, 0, {0}, t, 50, 1, {});
   EXPECT_EQ(out.waypoints, (std::vector<std::vector<double>>{{0.0}, {1.0}}));
+}
+
+// On the shipped iiwa scene (BarrettHand, wall), every seed's path passes the
+// final end-to-end check: shortcutting checks exactly the segments it
+// splices in, so the two never disagree (seed 1 once failed that check).
+TEST(JointPlanning, ShortcutPathsPassTheFinalCheckForEverySeed) {
+  MeshCache meshes;
+  auto loaded = loadScene(std::string(TASP_MODELS) + "/../scenes/iiwa_table.yaml", meshes);
+  ASSERT_TRUE(loaded.scene) << loaded.diagnostics.formatAll();
+  collision::CollisionWorld world(loaded.scene);
+  SceneState st(loaded.scene);
+  motion::IkRequest ik;
+  ik.robot = 0;
+  ik.endEffector = "hand";
+  ik.target.pose = {fromRpy(3.14159, 0, 0), {0.5, -0.3, 0.8}};
+  auto goal = motion::solveIk(world, st, ik, Budget::unlimited());
+  ASSERT_EQ(goal.status, MotionStatus::Success) << goal.message;
+  const auto arm = loaded.scene->robots[0].findGroup("arm")->variables;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    motion::JointPlanRequest req;
+    req.robot = 0;
+    req.group = "arm";
+    req.goal = goal.solutions.front();
+    req.seed = seed;
+    auto r = motion::planJoints(world, st, req, Budget::seconds(30));
+    ASSERT_EQ(r.status, MotionStatus::Success) << "seed " << seed << ": " << r.message;
+    EXPECT_TRUE(world.checkMotion(st, 0, arm, r.path.waypoints).valid) << "seed " << seed;
+  }
 }

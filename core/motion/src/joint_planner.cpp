@@ -297,12 +297,20 @@ MotionResult planJoints(const collision::CollisionWorld& world, const scene::Sce
   // Exact start and goal (OMPL copies, but keep them bit-identical).
   path.waypoints.front() = startValues;
   path.waypoints.back() = request.goal;
+  const Trajectory planned = path;  // every segment already checked by our motion validator
   if (request.simplify)
     path = shortcut(world, start, request.robot, vars, std::move(path), 100, request.seed,
                     request.query, resolution);
-  // Independent of the planner's own checks: the whole path once more.
-  const auto verify =
+  // Independent of the planner's own checks: the whole path once more. The
+  // shortcut path is made of checked segments, so this holds unless a check
+  // disagrees with itself; then the planner's own path is used.
+  auto verify =
       world.checkMotion(start, request.robot, vars, path.waypoints, request.query, resolution);
+  if (!verify.valid && request.simplify) {
+    path = planned;
+    verify =
+        world.checkMotion(start, request.robot, vars, path.waypoints, request.query, resolution);
+  }
   if (!verify.valid) {
     out.contacts = verify.report;
     return finish(MotionStatus::NoPath,

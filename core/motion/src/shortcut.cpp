@@ -34,7 +34,12 @@ Trajectory shortcut(const collision::CollisionWorld& world, const scene::SceneSt
     const double tj = std::uniform_real_distribution<double>(0, 1)(rng);
     const auto p = lerp(wp[i], wp[i + 1], ti);
     const auto q = lerp(wp[j], wp[j + 1], tj);
-    if (!world.checkMotion(state, robot, variables, {p, q}, query, resolution).valid) continue;
+    // Check exactly the segments the spliced path will have: the pieces of
+    // the old segments up to p and from q are new segments too, sampled at
+    // other points than the old ones were.
+    if (!world.checkMotion(state, robot, variables, {wp[i], p, q, wp[j + 1]}, query, resolution)
+             .valid)
+      continue;
     // wp[0..i], p, q, wp[j+1..]
     std::vector<std::vector<double>> next(wp.begin(),
                                           wp.begin() + static_cast<std::ptrdiff_t>(i) + 1);
