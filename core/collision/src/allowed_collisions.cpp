@@ -38,15 +38,7 @@ scene::AllowedCollisions computeAllowedCollisions(const scene::Scene& scene, int
   for (std::size_t a = 0; a < links.size(); ++a)
     for (std::size_t b = a + 1; b < links.size(); ++b) {
       if (links[a].collisions.empty() || links[b].collisions.empty()) continue;
-      const int ra = links[a].rigidBody, rb = links[b].rigidBody;
-      auto parentBody = [&](int body) {
-        const int pj = links[static_cast<std::size_t>(body)].parentJoint;
-        return pj < 0 ? -1
-                      : links[static_cast<std::size_t>(
-                                  model.joints()[static_cast<std::size_t>(pj)].parentLink)]
-                            .rigidBody;
-      };
-      if (ra == rb || parentBody(ra) == rb || parentBody(rb) == ra)
+      if (model.linksAdjacent(static_cast<int>(a), static_cast<int>(b)))
         decided[{static_cast<int>(a), static_cast<int>(b)}] = "adjacent";
     }
 

@@ -30,14 +30,10 @@ struct CollisionWorld::Impl {
   Options options;
   std::vector<Element> elements;
   std::vector<std::vector<int>> robotElements;              // per robot
-  std::vector<std::vector<std::vector<int>>> linkElements;  // per robot, per link
   std::vector<std::vector<int>> objectElements;             // per object
   std::vector<std::vector<std::pair<int, int>>> selfPairs;  // per robot, element pairs
   std::vector<std::vector<std::vector<bool>>> descendants;  // per robot: [a][b] = b is under a
 
-  // Links that are never checked against each other whatever the matrix
-  // says: the same rigid body, or one joint apart.
-  [[nodiscard]] bool linksExempt(int robot, int a, int b) const;
   [[nodiscard]] bool pairExempt(const void* frame, int a, int b) const;
   [[nodiscard]] std::string bodyName(const BodyId& b) const;
 

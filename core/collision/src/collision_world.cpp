@@ -73,7 +73,7 @@ struct Context {
   std::uint64_t objectsVersion = 0;
   std::vector<std::uint64_t> robotVersions;
   bool built = false;
-  std::vector<Transform> linkPoses;
+  std::vector<std::vector<Transform>> linkPoses;  // per robot, this query's FK
   // Per-query scratch, kept to avoid allocating on every check.
   std::vector<std::uint8_t> role;
   std::vector<int> activeElements;
@@ -114,11 +114,9 @@ CollisionWorld::Impl::Impl(std::shared_ptr<const scene::Scene> sceneIn, Options 
       meshCache;
   robotElements.resize(scene->robots.size());
   objectElements.resize(scene->objects.size());
-  linkElements.resize(scene->robots.size());
   for (std::size_t r = 0; r < scene->robots.size(); ++r) {
     const auto& inst = scene->robots[r];
     const auto& links = inst.model->links();
-    linkElements[r].resize(links.size());
     for (std::size_t l = 0; l < links.size(); ++l) {
       for (const auto& g : links[l].collisions) {
         Element e;
@@ -128,7 +126,6 @@ CollisionWorld::Impl::Impl(std::shared_ptr<const scene::Scene> sceneIn, Options 
         const int idx = static_cast<int>(elements.size());
         elements.push_back(std::move(e));
         robotElements[r].push_back(idx);
-        linkElements[r][l].push_back(idx);
       }
     }
     // Descendants of each link (for the touch-link rule of attachments).
@@ -165,27 +162,11 @@ CollisionWorld::Impl::Impl(std::shared_ptr<const scene::Scene> sceneIn, Options 
       for (std::size_t j = i + 1; j < elems.size(); ++j) {
         const int li = elements[static_cast<std::size_t>(elems[i])].body.link;
         const int lj = elements[static_cast<std::size_t>(elems[j])].body.link;
-        if (linksExempt(static_cast<int>(r), li, lj)) continue;
+        if (scene->robots[r].model->linksAdjacent(li, lj)) continue;
         if (scene->robots[r].allowed.allowed(li, lj)) continue;
         selfPairs[r].push_back({elems[i], elems[j]});
       }
   }
-}
-
-bool CollisionWorld::Impl::linksExempt(int robot, int a, int b) const {
-  const auto& model = *scene->robots[static_cast<std::size_t>(robot)].model;
-  const auto& links = model.links();
-  const int ra = links[static_cast<std::size_t>(a)].rigidBody;
-  const int rb = links[static_cast<std::size_t>(b)].rigidBody;
-  if (ra == rb) return true;
-  // One joint apart: the child body's moving joint hangs from the other body.
-  auto parentBody = [&](int body) {
-    const int pj = links[static_cast<std::size_t>(body)].parentJoint;
-    if (pj < 0) return -1;
-    return links[static_cast<std::size_t>(model.joints()[static_cast<std::size_t>(pj)].parentLink)]
-        .rigidBody;
-  };
-  return parentBody(ra) == rb || parentBody(rb) == ra;
 }
 
 std::string CollisionWorld::Impl::bodyName(const BodyId& b) const {
@@ -231,7 +212,6 @@ enum Role : std::uint8_t { Ignored, Environment, Active };
 
 struct QueryFrame {
   const CollisionWorld::Impl* world = nullptr;
-  const scene::SceneState* state = nullptr;
   const CollisionQuery* query = nullptr;
   Context* ctx = nullptr;
   std::vector<std::uint8_t>& role;   // Role per element
@@ -366,8 +346,13 @@ void CollisionWorld::Impl::assignRoles(const scene::SceneState& state, const Col
   objectActive.assign(nObjects, false);
   for (std::size_t o = 0; o < nObjects; ++o) {
     if (const auto& at = state.attachment(static_cast<int>(o))) {
+      // A held object goes wherever its robot goes: active with it, or
+      // left out with it.
       ctx.holder[o] = {at->robot, at->link};
-      if (!robotIgnored[static_cast<std::size_t>(at->robot)]) objectActive[o] = true;
+      if (robotIgnored[static_cast<std::size_t>(at->robot)])
+        objectIgnored[o] = true;
+      else
+        objectActive[o] = true;
     } else if (query.ignoreMovableObjects && sc.objects[o].movable) {
       objectIgnored[o] = true;
     }
@@ -405,7 +390,6 @@ void CollisionWorld::Impl::run(const scene::SceneState& state, const CollisionQu
   QueryFrame f{
       .role = ctx.role, .activeElements = ctx.activeElements, .holder = ctx.holder, .seen = {}};
   f.world = this;
-  f.state = &state;
   f.query = &query;
   f.ctx = &ctx;
   f.report = report;
@@ -436,20 +420,29 @@ void CollisionWorld::Impl::run(const scene::SceneState& state, const CollisionQu
   const std::size_t activeBodies = ctx.activeBodies;
 
   // Poses of active elements: always fresh.
+  ctx.linkPoses.resize(nRobots);
   for (std::size_t r = 0; r < nRobots; ++r) {
     if (robotIgnored[r] || sc.robots[r].articulated) continue;
-    state.linkPoses(static_cast<int>(r), ctx.linkPoses);
+    auto& poses = ctx.linkPoses[r];
+    state.linkPoses(static_cast<int>(r), poses);
     for (int e : robotElements[r]) {
       const Element& el = elements[static_cast<std::size_t>(e)];
       auto& obj = ctx.objects[static_cast<std::size_t>(e)];
-      obj.setTransform(toFcl(ctx.linkPoses[static_cast<std::size_t>(el.body.link)] * el.origin));
+      obj.setTransform(toFcl(poses[static_cast<std::size_t>(el.body.link)] * el.origin));
       obj.computeAABB();
       f.activeElements.push_back(e);
     }
   }
   for (std::size_t o = 0; o < nObjects; ++o) {
     if (!objectActive[o] || objectIgnored[o]) continue;
-    const Transform pose = state.objectPose(static_cast<int>(o));
+    // A held object's pose comes from its link's pose computed just above
+    // (SceneState::objectPose would run the robot's FK again).
+    const auto& at = state.attachment(static_cast<int>(o));
+    const Transform pose = at && !sc.robots[static_cast<std::size_t>(at->robot)].articulated
+                               ? ctx.linkPoses[static_cast<std::size_t>(at->robot)]
+                                              [static_cast<std::size_t>(at->link)] *
+                                     at->linkToObject
+                               : state.objectPose(static_cast<int>(o));
     for (int e : objectElements[o]) {
       auto& obj = ctx.objects[static_cast<std::size_t>(e)];
       obj.setTransform(toFcl(pose * elements[static_cast<std::size_t>(e)].origin));
@@ -477,11 +470,12 @@ void CollisionWorld::Impl::run(const scene::SceneState& state, const CollisionQu
     }
     for (std::size_t r = 0; r < nRobots; ++r) {
       if (!sc.robots[r].articulated) continue;
-      state.linkPoses(static_cast<int>(r), ctx.linkPoses);
+      auto& poses = ctx.linkPoses[r];
+      state.linkPoses(static_cast<int>(r), poses);
       for (int e : robotElements[r]) {
         const Element& el = elements[static_cast<std::size_t>(e)];
         auto& obj = ctx.objects[static_cast<std::size_t>(e)];
-        obj.setTransform(toFcl(ctx.linkPoses[static_cast<std::size_t>(el.body.link)] * el.origin));
+        obj.setTransform(toFcl(poses[static_cast<std::size_t>(el.body.link)] * el.origin));
         obj.computeAABB();
       }
       ctx.robotVersions[r] = state.robotVersion(static_cast<int>(r));
@@ -547,17 +541,6 @@ CollisionWorld::Raster CollisionWorld::rasterizeEnvironment(const scene::SceneSt
   out.occupied.assign(cells, 0);
   out.owner.assign(cells, -1);
   const auto& sc = *impl_->scene;
-  std::vector<bool> robotIgnored(sc.robots.size(), false), objectIgnored(sc.objects.size(), false);
-  for (int r : query.ignoredRobots)
-    if (r >= 0 && static_cast<std::size_t>(r) < sc.robots.size())
-      robotIgnored[static_cast<std::size_t>(r)] = true;
-  for (int o : query.ignoredObjects)
-    if (o >= 0 && static_cast<std::size_t>(o) < sc.objects.size())
-      objectIgnored[static_cast<std::size_t>(o)] = true;
-  for (int o : query.extraActiveObjects)
-    if (o >= 0 && static_cast<std::size_t>(o) < sc.objects.size())
-      objectIgnored[static_cast<std::size_t>(o)] = true;
-
   const double h = grid.zMax - grid.zMin;
   if (cells == 0 || !(h > 0) || !(grid.resolution > 0)) return out;
   auto cellBox = std::make_shared<fcl::Boxd>(grid.resolution, grid.resolution, h);
@@ -568,6 +551,13 @@ CollisionWorld::Raster CollisionWorld::rasterizeEnvironment(const scene::SceneSt
   // The context's objects are reused here; its environment tree is marked
   // stale so the next query refreshes it.
   ctxOwner->objectsVersion = 0;
+  // The environment of this query, decided the way checks decide it; the
+  // roles are for this query only, so the next check recomputes its own.
+  impl_->assignRoles(state, query, *ctxOwner);
+  ctxOwner->rolesValid = false;
+  const auto& robotIgnored = ctxOwner->robotIgnored;
+  const auto& objectIgnored = ctxOwner->objectIgnored;
+  const auto& objectActive = ctxOwner->objectActive;
   auto rasterElement = [&](int e, const Transform& world, int bodySlot) {
     fcl::CollisionObjectd& obj = ctxOwner->objects[static_cast<std::size_t>(e)];
     obj.setTransform(toFcl(world));
@@ -619,8 +609,7 @@ CollisionWorld::Raster CollisionWorld::rasterizeEnvironment(const scene::SceneSt
     }
   }
   for (std::size_t o = 0; o < sc.objects.size(); ++o) {
-    if (objectIgnored[o] || state.attachment(static_cast<int>(o))) continue;
-    if (query.ignoreMovableObjects && sc.objects[o].movable) continue;
+    if (objectIgnored[o] || objectActive[o]) continue;
     const int slot = static_cast<int>(out.bodies.size());
     out.bodies.push_back({BodyId::Kind::Object, static_cast<int>(o), -1});
     const Transform pose = state.objectPose(static_cast<int>(o));

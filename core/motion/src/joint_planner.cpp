@@ -152,20 +152,33 @@ void silenceOmpl() {
   std::call_once(once, [] { ompl::msg::noOutputHandler(); });
 }
 
-ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
-  if (name == "rrtconnect") return std::make_shared<og::RRTConnect>(si);
-  if (name == "rrt") return std::make_shared<og::RRT>(si);
-  if (name == "rrtstar") return std::make_shared<og::RRTstar>(si);
-  if (name == "prm") return std::make_shared<og::PRM>(si);
-  if (name == "bitstar") return std::make_shared<og::BITstar>(si);
-  if (name == "bkpiece") return std::make_shared<og::BKPIECE1>(si);
+// The planners `planJoints` offers, by name: one table for the names and
+// the constructors.
+using PlannerFactory = ob::PlannerPtr (*)(const ob::SpaceInformationPtr&);
+template <class P>
+ob::PlannerPtr make(const ob::SpaceInformationPtr& si) {
+  return std::make_shared<P>(si);
+}
+const std::vector<std::pair<std::string, PlannerFactory>>& planners() {
+  static const std::vector<std::pair<std::string, PlannerFactory>> table{
+      {"rrtconnect", make<og::RRTConnect>}, {"rrt", make<og::RRT>},
+      {"rrtstar", make<og::RRTstar>},       {"prm", make<og::PRM>},
+      {"bitstar", make<og::BITstar>},       {"bkpiece", make<og::BKPIECE1>}};
+  return table;
+}
+
+PlannerFactory findPlanner(const std::string& name) {
+  for (const auto& [n, f] : planners())
+    if (n == name) return f;
   return nullptr;
 }
 
 }  // namespace
 
 std::vector<std::string> plannerNames() {
-  return {"rrtconnect", "rrt", "rrtstar", "prm", "bitstar", "bkpiece"};
+  std::vector<std::string> names;
+  for (const auto& entry : planners()) names.push_back(entry.first);
+  return names;
 }
 
 MotionResult planJoints(const collision::CollisionWorld& world, const scene::SceneState& start,
@@ -208,8 +221,8 @@ MotionResult planJoints(const collision::CollisionWorld& world, const scene::Sce
                                                       std::to_string(var.lower) + ", " +
                                                       std::to_string(var.upper) + "]");
   }
-  const auto known = plannerNames();
-  if (std::find(known.begin(), known.end(), request.planner) == known.end()) {
+  const PlannerFactory makePlanner = findPlanner(request.planner);
+  if (makePlanner == nullptr) {
     std::string names;
     for (const auto& n : plannerNames()) names += (names.empty() ? "" : ", ") + n;
     return finish(MotionStatus::InvalidRequest,
@@ -276,7 +289,7 @@ MotionResult planJoints(const collision::CollisionWorld& world, const scene::Sce
     g0[k] = request.goal[k];
   }
   setup.setStartAndGoalStates(s0, g0);
-  setup.setPlanner(makePlanner(request.planner, si));
+  setup.setPlanner(makePlanner(si));
   setup.setup();
 
   ob::PlannerTerminationCondition ptc([&] { return budget.exhausted() != StopReason::None; });

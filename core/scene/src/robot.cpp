@@ -178,6 +178,20 @@ std::optional<std::size_t> RobotModel::firstOutOfLimits(std::span<const double> 
   return std::nullopt;
 }
 
+bool RobotModel::linksAdjacent(int a, int b) const {
+  const int ra = links_[static_cast<std::size_t>(a)].rigidBody;
+  const int rb = links_[static_cast<std::size_t>(b)].rigidBody;
+  if (ra == rb) return true;
+  // One joint apart: the child body's moving joint hangs from the other body.
+  auto parentBody = [&](int body) {
+    const int pj = links_[static_cast<std::size_t>(body)].parentJoint;
+    if (pj < 0) return -1;
+    return links_[static_cast<std::size_t>(joints_[static_cast<std::size_t>(pj)].parentLink)]
+        .rigidBody;
+  };
+  return parentBody(ra) == rb || parentBody(rb) == ra;
+}
+
 double RobotModel::jointValue(int joint, std::span<const double> q) const {
   const Joint& jt = joints_[static_cast<std::size_t>(joint)];
   if (jt.variable >= 0) return q[static_cast<std::size_t>(jt.variable)];

@@ -90,6 +90,10 @@ class RobotModel {
   // pose of the root link. q.size() must equal dof().
   void forwardKinematics(const Transform& rootPose, std::span<const double> q,
                          std::vector<Transform>& linkPoses) const;
+  // True when two links never move relative to each other (one rigid body)
+  // or their rigid bodies are joined by one joint. Collision checking never
+  // tests such pairs; the allowed-collision matrix calls them "adjacent".
+  [[nodiscard]] bool linksAdjacent(int a, int b) const;
   // The value of every joint (including mimic and fixed ones, fixed = 0).
   [[nodiscard]] double jointValue(int joint, std::span<const double> q) const;
 
