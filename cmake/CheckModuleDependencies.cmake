@@ -12,6 +12,9 @@ set(allowed_grounding "common;pddl;symbolic")
 set(allowed_scene "common")
 set(allowed_collision "common;scene")
 set(allowed_motion "common;scene;collision")
+set(allowed_skills "common;scene;collision;motion")
+set(allowed_project "common;pddl;scene;skills")
+set(allowed_tamp "common;pddl;validate;symbolic;grounding;scene;collision;motion;skills;project")
 
 set(forbidden_third_party_in_core "^(Q[A-Za-z]+|QtCore|QtGui|QtWidgets|osg[A-Za-z]*)(/|>|$)")
 # Heavy or third-party headers stay out of public headers (include/ outside

@@ -8,6 +8,7 @@ enum ExitCode : int {
   kSuccess = 0,         // plan found / plan valid / no errors
   kUnsolvable = 10,     // proved: no plan exists
   kPlanInvalid = 11,    // `validate`: the plan is not a valid plan
+  kNoPlanFound = 12,    // `plan`: no refinable plan found, and none proved impossible
   kTimeLimit = 20,      // time limit reached without a plan
   kMemoryLimit = 21,    // memory limit reached without a plan
   kCancelled = 22,      // interrupted (SIGINT/SIGTERM) without a plan

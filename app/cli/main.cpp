@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "geometry_commands.hpp"
+#include "plan_commands.hpp"
 #include "tasp/motion/motion.hpp"
 #include "tasp/symbolic/search.hpp"
 
@@ -33,6 +34,7 @@ const char* kExitCodes =
     "Exit codes:\n"
     "  0   solved / plan valid / no errors\n"
     "  10  unsolvable (proved)          11  plan invalid (validate)\n"
+    "  12  no plan found, not proved impossible (plan: refinement failed)\n"
     "  20  time limit, no plan          21  memory limit, no plan\n"
     "  22  cancelled, no plan\n"
     "  30  usage error                  31  input error (file, syntax, semantics,\n"
@@ -150,6 +152,36 @@ int main(int argc, char** argv) {
   motionCmd->add_option("--out", mo.out, "Write the result and path as JSON (schema tasp.path/1)");
   motionCmd->footer(kExitCodes);
 
+  PlanCommandOptions po;
+  double planTime = 0;
+  std::uint64_t planSeed = 0;
+  auto* planCmd = app.add_subcommand(
+      "plan",
+      "Run the TASP planner on a project: task plan, refine every action as a skill "
+      "(head, skill, tail), learn obstructions from failures and replan");
+  planCmd->add_option("project", po.project, "Project file (YAML, docs/project-format.md)")
+      ->required();
+  auto* planTimeOpt = planCmd->add_option("--time-limit", planTime,
+                                          "Seconds for the whole run (default: the project's)");
+  auto* planSeedOpt =
+      planCmd->add_option("--seed", planSeed, "Random seed (default: the project's)");
+  planCmd->add_option("--out", po.outDir,
+                      "Write plan.json (tasp.refined-plan/1), log.json (tasp.refinement-log/1) "
+                      "and plan.txt into this folder");
+  planCmd->add_flag("--no-failure-reasoning", po.noFailureReasoning,
+                    "Do not explain failures with obstruction facts (for comparison)");
+  bool noCheck = false;
+  planCmd->add_flag("--no-check", noCheck, "Skip the independent re-check of the refined plan");
+  planCmd->add_flag("-v,--verbose", po.verbose, "Print progress events on stderr");
+  planCmd->footer(kExitCodes);
+
+  std::string projectCheckPath;
+  auto* projectCmd = app.add_subcommand("project", "Project files");
+  projectCmd->require_subcommand(1);
+  auto* projectCheck = projectCmd->add_subcommand(
+      "check", "Load a project and every file it names; print diagnostics; exit 0 when clean");
+  projectCheck->add_option("project", projectCheckPath, "Project file")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -170,6 +202,13 @@ int main(int argc, char** argv) {
     if (*robot) return runRobot(ro);
     if (*sceneCheck) return runSceneCheck(checkScene, checkJson);
     if (*sceneAcm) return runSceneAcm(ao);
+    if (*planCmd) {
+      if (*planTimeOpt) po.timeLimit = planTime;
+      if (*planSeedOpt) po.seed = planSeed;
+      po.check = !noCheck;
+      return runPlan(po, stop.token());
+    }
+    if (*projectCheck) return runProjectCheck(projectCheckPath);
     if (*motionCmd) {
       if (mo.goal.empty() == mo.pose.empty()) {
         std::cerr << "tasp: error: give exactly one of --goal and --pose\n";

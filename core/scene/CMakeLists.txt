@@ -6,6 +6,6 @@ find_package(yaml-cpp REQUIRED)
 
 tasp_core_module(NAME scene
   SOURCES src/transform.cpp src/geometry.cpp src/mesh.cpp src/robot.cpp src/robot_loader.cpp
-          src/scene.cpp src/scene_file.cpp src/occupancy_map.cpp
+          src/scene.cpp src/scene_file.cpp src/yaml_reader.cpp src/occupancy_map.cpp
   DEPENDS common
   PRIVATE_LIBS PkgConfig::URDFDOM assimp::assimp tinyxml2::tinyxml2 yaml-cpp)

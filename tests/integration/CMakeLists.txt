@@ -24,3 +24,12 @@ target_compile_definitions(geometry_cli_test PRIVATE TASP_CLI="$<TARGET_FILE:tas
                                                      TASP_PROJECTS="${CMAKE_SOURCE_DIR}/projects")
 add_dependencies(geometry_cli_test tasp)
 gtest_discover_tests(geometry_cli_test DISCOVERY_TIMEOUT 60)
+
+# The TASP loop on the shipped projects (fewer seeds under the sanitizers).
+add_executable(tamp_test tamp_test.cpp)
+target_link_libraries(tamp_test PRIVATE tasp_build_flags tasp::tamp tasp::project tasp::scene
+                      GTest::gtest_main)
+target_compile_definitions(tamp_test PRIVATE TASP_PROJECTS="${CMAKE_SOURCE_DIR}/projects"
+                                             TASP_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
+                                             TASP_SANITIZED=$<BOOL:${TASP_SANITIZE}>)
+gtest_discover_tests(tamp_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -202,5 +202,5 @@ TEST(GeometryCli, MotionBadRequestsAreClearErrors) {
   const CliRun set = run("motion " + scenes("spot_two_rooms.yaml") +
                          " --group base --goal 2,0,0 --set d1/hinge=9");
   EXPECT_EQ(set.code, 31);
-  EXPECT_NE(set.err.find("outside the limits [0, 1.9]"), std::string::npos) << set.err;
+  EXPECT_NE(set.err.find("outside the limits [0, 2.8]"), std::string::npos) << set.err;
 }

@@ -14,6 +14,7 @@ tasp_unit_test(grounding_test SOURCES grounding_test.cpp LIBS tasp::grounding ta
 tasp_unit_test(search_test SOURCES search_test.cpp LIBS tasp::symbolic tasp::grounding tasp::pddl)
 tasp_unit_test(scene_test SOURCES scene_test.cpp LIBS tasp::scene)
 tasp_unit_test(scene_file_test SOURCES scene_file_test.cpp LIBS tasp::scene)
+tasp_unit_test(project_test SOURCES project_test.cpp LIBS tasp::project tasp::scene tasp::pddl)
 target_compile_definitions(scene_test PRIVATE TASP_MODELS="${CMAKE_SOURCE_DIR}/projects/models")
 target_compile_definitions(scene_file_test PRIVATE TASP_MODELS="${CMAKE_SOURCE_DIR}/projects/models")
 tasp_unit_test(collision_test SOURCES collision_test.cpp LIBS tasp::collision tasp::scene)
@@ -22,3 +23,10 @@ tasp_unit_test(navigation_test SOURCES navigation_test.cpp LIBS tasp::motion tas
 foreach(t collision_test motion_test navigation_test)
   target_compile_definitions(${t} PRIVATE TASP_MODELS="${CMAKE_SOURCE_DIR}/projects/models")
 endforeach()
+# External black-box skills: process runner, tasp.skill/1 protocol, the example skill.
+find_package(nlohmann_json 3 REQUIRED)
+tasp_unit_test(external_skill_test SOURCES external_skill_test.cpp
+               LIBS tasp::skills tasp::scene nlohmann_json::nlohmann_json)
+target_compile_definitions(external_skill_test PRIVATE
+                           TASP_EXAMPLE_SKILL="$<TARGET_FILE:tasp-example-skill>")
+add_dependencies(external_skill_test tasp-example-skill)

@@ -328,3 +328,56 @@ TEST(Collision, OneWorldFromSeveralThreadsGivesTheSequentialAnswers) {
   for (auto& th : threads) th.join();
   for (int m : mismatches) EXPECT_EQ(m, 0);
 }
+
+// A query that says which variables move checks only what they move; from a
+// start checked in full it gives the full answer, faster.
+TEST(Collision, MovingVariablesGiveTheFullAnswerFromACheckedStart) {
+  auto scene = dualIiwaAtTable();
+  CollisionWorld world(scene);
+  SceneState st(scene);
+  ASSERT_FALSE(world.check(st, all()).collision);
+  const auto& model = *scene->robots[0].model;
+  std::vector<int> left;
+  for (int j = 1; j <= 7; ++j)
+    left.push_back(*model.findVariable("left_iiwa_joint_" + std::to_string(j)));
+  collision::CollisionQuery moving = all();
+  moving.movingRobot = 0;
+  moving.movingVariables = left;
+  std::mt19937_64 rng(7);
+  int collisions = 0;
+  for (int i = 0; i < 300; ++i) {
+    SceneState probe = st;
+    for (int v : left) {
+      const auto& var = model.variables()[static_cast<std::size_t>(v)];
+      probe.setVariable(0, v, std::uniform_real_distribution<double>(var.lower, var.upper)(rng));
+    }
+    const auto full = world.check(probe, all());
+    const auto part = world.check(probe, moving);
+    ASSERT_EQ(full.collision, part.collision) << full.describe() << " | " << part.describe();
+    EXPECT_EQ(pairs(full), pairs(part));
+    collisions += full.collision ? 1 : 0;
+  }
+  EXPECT_GT(collisions, 30);  // the samples exercise both answers
+  EXPECT_LT(collisions, 290);
+}
+
+// What does not move is not looked at: a query restricted to the left arm
+// misses the right arm in the table, so checkMotion checks its first
+// waypoint in full before it restricts.
+TEST(Collision, MovingVariablesSkipWhatDoesNotMoveButMotionChecksStartInFull) {
+  auto scene = dualIiwaAtTable();
+  CollisionWorld world(scene);
+  SceneState st(scene);
+  setJoint(st, 0, "right_iiwa_joint_2", 1.3);  // right arm in the table
+  ASSERT_TRUE(world.check(st, all()).collision);
+  const auto& model = *scene->robots[0].model;
+  const int leftWrist = *model.findVariable("left_iiwa_joint_7");
+  collision::CollisionQuery moving = all();
+  moving.movingRobot = 0;
+  moving.movingVariables = {leftWrist};
+  EXPECT_FALSE(world.check(st, moving).collision);
+  const auto m = world.checkMotion(st, 0, std::vector<int>{leftWrist}, {{0.0}, {0.5}}, all());
+  EXPECT_FALSE(m.valid);
+  EXPECT_EQ(m.segment, 0u);
+  EXPECT_EQ(m.fraction, 0.0);
+}

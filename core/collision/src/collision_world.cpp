@@ -79,6 +79,7 @@ struct Context {
   std::vector<int> activeElements;
   std::vector<std::pair<int, int>> holder;
   std::vector<bool> robotIgnored, objectIgnored, objectActive;
+  std::vector<bool> linkMoves;  // per link of query.movingRobot
   // What assignRoles() last computed, and for which query shape.
   bool rolesValid = false;
   std::uint64_t rolesObjectsVersion = 0;
@@ -419,6 +420,40 @@ void CollisionWorld::Impl::run(const scene::SceneState& state, const CollisionQu
   f.activeElements.clear();
   const std::size_t activeBodies = ctx.activeBodies;
 
+  // Links that move in this query (all of them unless the query says).
+  const int movingRobot =
+      query.movingRobot >= 0 && static_cast<std::size_t>(query.movingRobot) < nRobots &&
+              !sc.robots[static_cast<std::size_t>(query.movingRobot)].articulated
+          ? query.movingRobot
+          : -1;
+  auto& linkMoves = ctx.linkMoves;
+  if (movingRobot >= 0) {
+    const auto& model = *sc.robots[static_cast<std::size_t>(movingRobot)].model;
+    const auto& joints = model.joints();
+    const auto& below = descendants[static_cast<std::size_t>(movingRobot)];
+    linkMoves.assign(model.links().size(), false);
+    auto moves = [&](const scene::Joint& j) {
+      if (j.variable >= 0 && std::find(query.movingVariables.begin(), query.movingVariables.end(),
+                                       j.variable) != query.movingVariables.end())
+        return true;
+      return j.mimicLeader >= 0 &&
+             std::find(query.movingVariables.begin(), query.movingVariables.end(),
+                       joints[static_cast<std::size_t>(j.mimicLeader)].variable) !=
+                 query.movingVariables.end();
+    };
+    for (const scene::Joint& j : joints) {
+      if (!moves(j) || j.childLink < 0) continue;
+      const auto& sub = below[static_cast<std::size_t>(j.childLink)];
+      for (std::size_t l = 0; l < sub.size(); ++l)
+        if (sub[l]) linkMoves[l] = true;
+    }
+  }
+  auto elementMoves = [&](int e) {
+    const Element& el = elements[static_cast<std::size_t>(e)];
+    return el.body.kind != BodyId::Kind::RobotLink || el.body.index != movingRobot ||
+           linkMoves[static_cast<std::size_t>(el.body.link)];
+  };
+
   // Poses of active elements: always fresh.
   ctx.linkPoses.resize(nRobots);
   for (std::size_t r = 0; r < nRobots; ++r) {
@@ -430,7 +465,7 @@ void CollisionWorld::Impl::run(const scene::SceneState& state, const CollisionQu
       auto& obj = ctx.objects[static_cast<std::size_t>(e)];
       obj.setTransform(toFcl(poses[static_cast<std::size_t>(el.body.link)] * el.origin));
       obj.computeAABB();
-      f.activeElements.push_back(e);
+      if (movingRobot < 0 || elementMoves(e)) f.activeElements.push_back(e);
     }
   }
   for (std::size_t o = 0; o < nObjects; ++o) {
@@ -500,7 +535,9 @@ void CollisionWorld::Impl::run(const scene::SceneState& state, const CollisionQu
   if (query.selfCollision) {
     for (std::size_t r = 0; r < nRobots && !f.done; ++r) {
       if (robotIgnored[r] || sc.robots[r].articulated) continue;
+      const bool restricted = static_cast<int>(r) == movingRobot;
       for (const auto& [a, b] : selfPairs[r]) {
+        if (restricted && !elementMoves(a) && !elementMoves(b)) continue;
         if (!f.distanceMode && !aabbOverlap(ctx.objects[static_cast<std::size_t>(a)],
                                             ctx.objects[static_cast<std::size_t>(b)]))
           continue;
@@ -701,11 +738,18 @@ MotionCheckResult CollisionWorld::checkMotion(const scene::SceneState& state, in
   if (resolution <= 0) resolution = impl_->options.defaultResolution;
   scene::SceneState s = state;
   std::vector<double> q(s.configuration(robot).begin(), s.configuration(robot).end());
+  // The first waypoint is checked in full; after it only what the moving
+  // variables carry can change.
+  CollisionQuery moving = query;
+  moving.movingRobot = robot;
+  moving.movingVariables.assign(variables.begin(), variables.end());
+  bool first = true;
   auto checkAt = [&](const std::vector<double>& values, std::size_t segment, double t) {
     for (std::size_t k = 0; k < variables.size(); ++k)
       q[static_cast<std::size_t>(variables[k])] = values[k];
     s.setConfiguration(robot, q);
-    CollisionReport r = check(s, query);
+    CollisionReport r = check(s, first ? query : moving);
+    first = false;
     if (!r.collision) return true;
     out.valid = false;
     out.segment = segment;

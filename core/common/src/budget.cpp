@@ -16,6 +16,14 @@ Budget Budget::withToken(StopToken token) const {
   return b;
 }
 
+Budget Budget::capped(double seconds) const {
+  Budget b = *this;
+  const Clock::time_point limit = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                     std::chrono::duration<double>(seconds));
+  if (!b.deadline_ || limit < *b.deadline_) b.deadline_ = limit;
+  return b;
+}
+
 StopReason Budget::exhausted() const {
   if (token_.stopRequested()) return StopReason::Cancelled;
   if (deadline_ && Clock::now() >= *deadline_) return StopReason::TimeLimit;

@@ -276,6 +276,10 @@ MotionResult planJoints(const collision::CollisionWorld& world, const scene::Sce
   std::vector<double> q(q0.begin(), q0.end());
   collision::CollisionQuery yesNo = request.query;
   yesNo.reportContacts = false;  // the planner needs only yes or no
+  // The start was checked in full above: from here only the group's links
+  // (and what they hold) can change.
+  yesNo.movingRobot = request.robot;
+  yesNo.movingVariables = vars;
   setup.setStateValidityChecker([&](const ob::State* st) {
     const auto* v = st->as<ob::RealVectorStateSpace::StateType>()->values;
     for (std::size_t k = 0; k < vars.size(); ++k) q[static_cast<std::size_t>(vars[k])] = v[k];

@@ -59,7 +59,13 @@ SceneState::SceneState(std::shared_ptr<const Scene> scene) : scene_(std::move(sc
   // one scene share their cache keys; writes draw stamps from 1 upwards.
   objects_ = std::make_shared<Objects>();
   objects_->version = 0;
-  for (const auto& o : scene_->objects) objects_->items.push_back({o.pose, std::nullopt});
+  for (const auto& o : scene_->objects) {
+    std::optional<Attachment> held;
+    if (o.attachedTo)
+      held = Attachment{o.attachedTo->robot, o.attachedTo->link,
+                        linkPose(o.attachedTo->robot, o.attachedTo->link).inverse() * o.pose};
+    objects_->items.push_back({o.pose, held});
+  }
 }
 
 SceneState::RobotPart& SceneState::writableRobot(int robot) {

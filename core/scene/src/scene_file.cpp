@@ -6,7 +6,6 @@
 // too, because a scene names them.
 #include "tasp/scene/scene_file.hpp"
 
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -25,363 +24,28 @@
 #include <variant>
 #include <vector>
 
+#include "tasp/scene/detail/yaml_reader.hpp"
+
 namespace tasp::scene {
 
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::size_t kMaxYamlBytes = std::size_t{16} << 20;
 constexpr double kLimitTolerance = 1e-9;
 
-using Keys = std::span<const std::string_view>;
-
-std::string num(double v) {
-  std::array<char, 32> buf{};
-  std::snprintf(buf.data(), buf.size(), "%g", v);
-  return buf.data();
-}
-
-std::string joined(Keys keys) {
-  std::string out;
-  for (std::string_view k : keys) {
-    if (!out.empty()) out += ", ";
-    out += k;
-  }
-  return out;
-}
-
-// yaml-cpp counts lines and columns from 0; diagnostics from 1.
-SourceRange rangeOf(const YAML::Mark& m, std::size_t length = 0) {
-  if (m.is_null() || m.line < 0 || m.column < 0) return {};
-  const SourcePos begin{static_cast<std::uint32_t>(m.line) + 1,
-                        static_cast<std::uint32_t>(m.column) + 1};
-  return {begin, {begin.line, begin.col + static_cast<std::uint32_t>(length)}};
-}
-
-std::string posText(const YAML::Mark& m) {
-  const SourceRange r = rangeOf(m);
-  return std::to_string(r.begin.line) + ":" + std::to_string(r.begin.col);
-}
-
-// How a message names what a node holds: "`abc`", "a list of 2", ...
-std::string describe(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Scalar:
-      return (n.Tag() == "!" ? "the string " : "") + tasp::quoted(n.Scalar());
-    case YAML::NodeType::Sequence: return "a list of " + std::to_string(n.size());
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Undefined: break;
-  }
-  return "nothing";
-}
-
-// A node together with where to report problems about it and how to name it.
-struct Value {
-  YAML::Node node;
-  YAML::Mark mark;
-  std::string name;  // e.g. "`xyz`", "element 2 of `xyz`"
-};
-
-// The entries of a checked mapping, in file order, without duplicates.
-class Fields {
- public:
-  struct Entry {
-    std::string key;
-    YAML::Mark keyMark;
-    Value value;
-  };
-  YAML::Mark mark;  // of the mapping itself
-  std::vector<Entry> entries;
-
-  [[nodiscard]] const Entry* find(std::string_view key) const {
-    for (const Entry& e : entries)
-      if (e.key == key) return &e;
-    return nullptr;
-  }
-  [[nodiscard]] const Value* get(std::string_view key) const {
-    const Entry* e = find(key);
-    return e ? &e->value : nullptr;
-  }
-};
-
-// Reads typed values out of one YAML file, reporting into shared diagnostics.
-class Reader {
- public:
-  Reader(std::string file, Diagnostics& diagnostics) : file_(std::move(file)), diag_(diagnostics) {}
-
-  [[nodiscard]] const std::string& file() const { return file_; }
-  [[nodiscard]] Diagnostics& diagnostics() const { return diag_; }
-
-  void error(const YAML::Mark& at, std::string message) const {
-    diag_.error(file_, rangeOf(at), std::move(message));
-  }
-  void warning(const YAML::Mark& at, std::string message) const {
-    diag_.warning(file_, rangeOf(at), std::move(message));
-  }
-
-  // A mapping whose keys are scalars, unique and (when `allowed` is given)
-  // among the allowed ones. `what` names the mapping ("robot", "pose"),
-  // `keyKind` its keys in duplicate messages ("key", "location"). An empty
-  // value is an empty mapping.
-  std::optional<Fields> mapping(const Value& v, std::string_view what, std::optional<Keys> allowed,
-                                std::string_view keyKind = "key") const {
-    Fields out;
-    out.mark = v.mark;
-    if (v.node.IsNull()) return out;
-    if (!v.node.IsMap()) {
-      error(v.mark, v.name + " must be a mapping, got " + describe(v.node));
-      return std::nullopt;
-    }
-    std::map<std::string, YAML::Mark, std::less<>> seen;
-    for (auto it = v.node.begin(); it != v.node.end(); ++it) {
-      const YAML::Node key = it->first;
-      const YAML::Node value = it->second;
-      if (!key.IsScalar()) {
-        error(key.Mark(),
-              "a key in " + std::string(what) + " must be a name, got " + describe(key));
-        continue;
-      }
-      const std::string& k = key.Scalar();
-      if (allowed && std::find(allowed->begin(), allowed->end(), k) == allowed->end()) {
-        error(key.Mark(), "unknown key " + tasp::quoted(k) + " in " + std::string(what) +
-                              "; allowed keys: " + joined(*allowed));
-        continue;
-      }
-      if (auto prev = seen.find(k); prev != seen.end()) {
-        error(key.Mark(), "duplicate " + std::string(keyKind) + " " + tasp::quoted(k) +
-                              " (first at " + posText(prev->second) + ")");
-        continue;
-      }
-      seen.emplace(k, key.Mark());
-      // yaml-cpp places an empty value at the next token; its key is where it is.
-      const YAML::Mark valueMark = value.IsNull() ? key.Mark() : value.Mark();
-      out.entries.push_back({k, key.Mark(), Value{value, valueMark, tasp::quoted(k)}});
-    }
-    return out;
-  }
-
-  // A list; an empty value is an empty list.
-  std::optional<std::vector<Value>> list(const Value& v, std::string_view of) const {
-    std::vector<Value> out;
-    if (v.node.IsNull()) return out;
-    if (!v.node.IsSequence()) {
-      error(v.mark, v.name + " must be a list of " + std::string(of) + ", got " + describe(v.node));
-      return std::nullopt;
-    }
-    std::size_t i = 0;
-    for (auto it = v.node.begin(); it != v.node.end(); ++it, ++i) {
-      const YAML::Node e = *it;
-      const YAML::Mark m = e.IsNull() ? v.mark : e.Mark();
-      out.push_back({e, m, "element " + std::to_string(i + 1) + " of " + v.name});
-    }
-    return out;
-  }
-
-  std::optional<std::string> string(const Value& v) const {
-    if (!v.node.IsScalar()) {
-      error(v.mark, v.name + " must be a string, got " + describe(v.node));
-      return std::nullopt;
-    }
-    return v.node.Scalar();
-  }
-
-  // A non-empty string.
-  std::optional<std::string> name(const Value& v) const {
-    auto s = string(v);
-    if (s && s->empty()) {
-      error(v.mark, v.name + " must not be empty");
-      return std::nullopt;
-    }
-    return s;
-  }
-
-  std::optional<bool> boolean(const Value& v) const {
-    bool b = false;
-    if (!v.node.IsScalar() || v.node.Tag() == "!" || !YAML::convert<bool>::decode(v.node, b)) {
-      error(v.mark, v.name + " must be true or false, got " + describe(v.node));
-      return std::nullopt;
-    }
-    return b;
-  }
-
-  // A finite number. Quoted scalars are strings, not numbers.
-  std::optional<double> number(const Value& v) const {
-    double d = 0;
-    if (!v.node.IsScalar() || v.node.Tag() == "!" || !YAML::convert<double>::decode(v.node, d)) {
-      error(v.mark, v.name + " must be a number, got " + describe(v.node));
-      return std::nullopt;
-    }
-    if (!std::isfinite(d)) {
-      error(v.mark, v.name + " is not a finite number: " + tasp::quoted(v.node.Scalar()));
-      return std::nullopt;
-    }
-    return d;
-  }
-
-  std::optional<double> positive(const Value& v) const {
-    auto d = number(v);
-    if (d && !(*d > 0)) {
-      error(v.mark, v.name + " must be positive, got " + num(*d));
-      return std::nullopt;
-    }
-    return d;
-  }
-
-  // A list of exactly n finite numbers (each positive when asked).
-  std::optional<std::vector<double>> numbers(const Value& v, std::size_t n,
-                                             bool mustBePositive = false) const {
-    const std::string want =
-        "a list of " + std::to_string(n) + (mustBePositive ? " positive numbers" : " numbers");
-    if (!v.node.IsSequence() || v.node.size() != n) {
-      error(v.mark, v.name + " must be " + want + ", got " + describe(v.node));
-      return std::nullopt;
-    }
-    auto items = list(v, "numbers");
-    std::vector<double> out;
-    bool ok = true;
-    for (const Value& e : *items) {
-      auto d = mustBePositive ? positive(e) : number(e);
-      ok = ok && d.has_value();
-      out.push_back(d.value_or(0));
-    }
-    if (!ok) return std::nullopt;
-    return out;
-  }
-
-  std::optional<Vec3> vec3(const Value& v, bool mustBePositive = false) const {
-    auto n = numbers(v, 3, mustBePositive);
-    if (!n) return std::nullopt;
-    return Vec3{(*n)[0], (*n)[1], (*n)[2]};
-  }
-
-  // {xyz: [x, y, z], rpy: [r, p, y]} or {xyz: ..., quat: [w, x, y, z]};
-  // both parts default to identity.
-  std::optional<Transform> pose(const Value& v) const {
-    static constexpr std::array<std::string_view, 3> kKeys{"xyz", "rpy", "quat"};
-    auto f = mapping(v, "pose", kKeys);
-    if (!f) return std::nullopt;
-    Transform t;
-    bool ok = true;
-    if (const Value* xyz = f->get("xyz")) {
-      auto p = vec3(*xyz);
-      ok = ok && p.has_value();
-      if (p) t.translation = *p;
-    }
-    const Fields::Entry* rpy = f->find("rpy");
-    const Fields::Entry* quat = f->find("quat");
-    if (rpy && quat) {
-      error(quat->keyMark, "a pose has either `rpy` or `quat`, not both");
-      return std::nullopt;
-    }
-    if (rpy) {
-      auto a = vec3(rpy->value);
-      ok = ok && a.has_value();
-      if (a) t.rotation = fromRpy(a->x, a->y, a->z);
-    }
-    if (quat) {
-      auto q = numbers(quat->value, 4);
-      ok = ok && q.has_value();
-      if (q) {
-        const double n = std::sqrt((*q)[0] * (*q)[0] + (*q)[1] * (*q)[1] + (*q)[2] * (*q)[2] +
-                                   (*q)[3] * (*q)[3]);
-        if (!(n > 1e-12)) {
-          error(quat->value.mark, "`quat` is the zero quaternion; it must have a non-zero length");
-          ok = false;
-        } else {
-          t.rotation = fromQuat({(*q)[0] / n, (*q)[1] / n, (*q)[2] / n, (*q)[3] / n});
-        }
-      }
-    }
-    if (!ok) return std::nullopt;
-    return t;
-  }
-
- private:
-  std::string file_;
-  Diagnostics& diag_;
-};
-
-// Reads a whole YAML file (bounded); nullopt and an error when it cannot.
-std::optional<std::string> readText(const std::string& path, Diagnostics& diag,
-                                    const std::string& reportFile, const YAML::Mark& reportAt,
-                                    std::string_view what) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    diag.error(reportFile, rangeOf(reportAt),
-               "cannot open " + std::string(what) + " " + tasp::quoted(path));
-    return std::nullopt;
-  }
-  const auto size = fs::file_size(path, ec);
-  if (ec || size > kMaxYamlBytes) {
-    diag.error(reportFile, rangeOf(reportAt),
-               std::string(what) + " " + tasp::quoted(path) + " is over the " +
-                   std::to_string(kMaxYamlBytes >> 20) + " MiB limit");
-    return std::nullopt;
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (!in) {
-    diag.error(reportFile, rangeOf(reportAt),
-               "cannot read " + std::string(what) + " " + tasp::quoted(path));
-    return std::nullopt;
-  }
-  return ss.str();
-}
-
-// Records where each document of a stream starts, and nothing else.
-class DocumentStarts : public YAML::EventHandler {
- public:
-  std::vector<YAML::Mark> marks;
-  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-};
-
-// Parses one YAML document; malformed YAML becomes a located error.
-//
-// YAML::LoadAll is not used: in yaml-cpp 0.7 a token that cannot start a
-// node (a stray `,` at the top level) is never consumed, and LoadAll then
-// collects empty documents until memory runs out (jbeder/yaml-cpp#1040).
-// Instead at most three documents are looked at; one that starts where
-// the one before it did is that stuck token.
-std::optional<YAML::Node> parseYaml(const std::string& text, const Reader& r) {
-  try {
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    DocumentStarts starts;
-    for (int i = 0; i < 3 && parser.HandleNextDocument(starts); ++i) {
-    }
-    for (std::size_t i = 1; i < starts.marks.size(); ++i) {
-      const YAML::Mark& m = starts.marks[i];
-      if (m.pos != starts.marks[i - 1].pos) continue;
-      const auto at = static_cast<std::size_t>(std::max(m.pos, 0));
-      r.error(m, "malformed YAML: unexpected " +
-                     tasp::quoted(at < text.size() ? text.substr(at, 1) : "end of input"));
-      return std::nullopt;
-    }
-    if (starts.marks.size() >= 2) {
-      r.error(starts.marks[1], "a file holds one YAML document; this is the second");
-      return std::nullopt;
-    }
-    if (starts.marks.empty()) return YAML::Node(YAML::NodeType::Null);
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    r.error(e.mark, "malformed YAML: " + e.msg);
-    return std::nullopt;
-  }
-}
+// The shared strict reader (tasp/scene/detail/yaml_reader.hpp).
+using detail::describe;
+using detail::Fields;
+using detail::joined;
+using detail::Keys;
+using detail::num;
+using detail::parseYaml;
+using detail::posText;
+using detail::rangeOf;
+using detail::Reader;
+using detail::readText;
+using detail::Value;
 
 fs::path resolvePath(const fs::path& baseDir, const std::string& p) {
   fs::path path(p);
@@ -447,8 +111,9 @@ constexpr std::array<std::string_view, 9> kRobotKeys{"name",
                                                      "allowed_collisions"};
 constexpr std::array<std::string_view, 5> kArticulatedKeys{"name", "urdf", "base", "joints",
                                                            "allowed_collisions"};
-constexpr std::array<std::string_view, 8> kObjectKeys{"name",     "pose",   "movable", "box",
-                                                      "cylinder", "sphere", "mesh",    "urdf"};
+constexpr std::array<std::string_view, 9> kObjectKeys{
+    "name", "pose", "movable", "box", "cylinder", "sphere", "mesh", "urdf", "attached_to"};
+constexpr std::array<std::string_view, 2> kHolderKeys{"robot", "link"};
 constexpr std::array<std::string_view, 5> kGeometryKeys{"box", "cylinder", "sphere", "mesh",
                                                         "urdf"};
 constexpr std::array<std::string_view, 2> kGroupKeys{"joints", "base"};
@@ -912,6 +577,36 @@ class SceneLoader {
     return true;
   }
 
+  // `attached_to: {robot: c1, link: drawer_top}`: a movable object held by a
+  // link of a robot or articulated object declared above it.
+  bool holder(const Value& v, SceneObject& obj, const std::string& owner) {
+    auto f = r_.mapping(v, "attached_to", Keys(kHolderKeys));
+    if (!f) return false;
+    const Value* robot = f->get("robot");
+    const Value* link = f->get("link");
+    if (!robot || !link) {
+      r_.error(v.mark, "`attached_to` of " + owner + " needs `robot` and `link`");
+      return false;
+    }
+    auto rn = r_.name(*robot);
+    auto ln = r_.name(*link);
+    if (!rn || !ln) return false;
+    auto ri = scene_.findRobot(*rn);
+    if (!ri) {
+      r_.error(robot->mark, owner + " is attached to " + tasp::quoted(*rn) +
+                                ", which is not a robot or articulated object of this scene");
+      return false;
+    }
+    const auto& model = *scene_.robots[static_cast<std::size_t>(*ri)].model;
+    auto li = model.findLink(*ln);
+    if (!li) {
+      r_.error(link->mark, tasp::quoted(*rn) + " has no link " + tasp::quoted(*ln));
+      return false;
+    }
+    obj.attachedTo = SceneObject::Holder{*ri, *li};
+    return true;
+  }
+
   void object(const Value& v) {
     auto f = r_.mapping(v, "object", Keys(kObjectKeys));
     if (!f) return;
@@ -930,6 +625,7 @@ class SceneLoader {
       ok = ok && b.has_value();
       obj.movable = b.value_or(false);
     }
+    if (const Value* held = f->get("attached_to")) ok = holder(*held, obj, owner) && ok;
     const Fields::Entry* source = nullptr;
     for (const Fields::Entry& e : f->entries) {
       if (std::find(kGeometryKeys.begin(), kGeometryKeys.end(), e.key) == kGeometryKeys.end())
@@ -971,6 +667,10 @@ class SceneLoader {
         obj.geometry.push_back(Geometry{std::move(*shape), Transform{}, ""});
       else if (source->key != "urdf")
         ok = false;
+    }
+    if (ok && obj.attachedTo && !obj.movable) {
+      r_.error(f->get("attached_to")->mark, owner + " is attached to a link but not `movable`");
+      ok = false;
     }
     if (ok) scene_.objects.push_back(std::move(obj));
   }

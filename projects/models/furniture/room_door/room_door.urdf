@@ -3,7 +3,8 @@
      Frame: 1.2 m wide, 2.1 m tall, 0.1 m deep, standing on z = 0 with the
      opening centred on the origin along y (the wall runs along y, the door
      swings into +x). Opening between the posts: 1.0 m wide, 2.0 m tall.
-     Hinge at the -y post; 0 = closed, pi/2 = open (panel along +x). -->
+     Hinge at the -y post; 0 = closed, pi/2 = open (panel along +x), up to
+     2.8 = swung back towards the wall on the +x side (a door opened wide). -->
 <robot name="room_door">
   <link name="frame">
     <visual><origin xyz="0 -0.55 1.05"/><geometry><box size="0.1 0.1 2.1"/></geometry></visual>
@@ -25,6 +26,6 @@
     <origin xyz="0 -0.5 0.01"/>
     <!-- Positive rotation about -z swings the free edge towards +x. -->
     <axis xyz="0 0 -1"/>
-    <limit lower="0" upper="1.9" effort="10" velocity="1"/>
+    <limit lower="0" upper="2.8" effort="10" velocity="1"/>
   </joint>
 </robot>

@@ -53,6 +53,15 @@ struct CollisionQuery {
   std::vector<int> ignoredObjects;      // left out of the query entirely
   std::vector<int> ignoredRobots;       // robots/furniture left out entirely
   bool ignoreMovableObjects = false;    // leave every movable, unattached object out
+  // Motion of a few joints from a configuration already checked in full (an
+  // arm moving on a standing robot): only the links these variables of
+  // `movingRobot` move (and what they hold) are checked against the
+  // environment and the rest of the robot; pairs of links that do not move
+  // are skipped, since they are as they were when checked. -1: check all.
+  // checkMotion and the motion planners set this themselves after checking
+  // the start in full; a caller setting it must have done the same.
+  int movingRobot = -1;
+  std::vector<int> movingVariables;
 };
 
 struct CollisionReport {

@@ -48,6 +48,10 @@ class Budget {
   static Budget seconds(double seconds, StopToken token = {});
 
   [[nodiscard]] Budget withToken(StopToken token) const;
+  // The same cancel flag with a deadline at most `seconds` from now (the
+  // earlier of the two): a sub-budget for one step of a longer run.
+  [[nodiscard]] Budget capped(double seconds) const;
+  [[nodiscard]] const StopToken& token() const { return token_; }
 
   // Why the run must stop now, or StopReason::None.
   [[nodiscard]] StopReason exhausted() const;

@@ -70,6 +70,14 @@ struct SceneObject {
   Transform pose;                  // initial pose in the world
   bool movable = false;
   std::shared_ptr<const RobotModel> model;  // when read from a URDF (rigid: 0 DOF)
+  // Held by a link from the start (an eraser in a drawer moves with the
+  // drawer): robot (or furniture) and link index; `pose` is its world pose
+  // at the initial configuration.
+  struct Holder {
+    int robot = -1;
+    int link = -1;
+  };
+  std::optional<Holder> attachedTo;
 };
 
 struct NamedPose {

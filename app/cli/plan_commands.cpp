@@ -1,0 +1,114 @@
+#include "plan_commands.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "exit_codes.hpp"
+#include "files.hpp"
+#include "tasp/project/project.hpp"
+#include "tasp/scene/mesh.hpp"
+#include "tasp/tamp/tamp.hpp"
+
+namespace tasp::cli {
+namespace {
+
+int exitFor(tamp::PlanStatus s) {
+  switch (s) {
+    case tamp::PlanStatus::Solved: return kSuccess;
+    case tamp::PlanStatus::Unsolvable: return kUnsolvable;
+    case tamp::PlanStatus::Failed: return kNoPlanFound;
+    case tamp::PlanStatus::TimeLimit: return kTimeLimit;
+    case tamp::PlanStatus::Cancelled: return kCancelled;
+    case tamp::PlanStatus::InputError: return kInputError;
+  }
+  return kInternalError;
+}
+
+std::string seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f s", s);
+  return buf;
+}
+
+}  // namespace
+
+int runProjectCheck(const std::string& path) {
+  scene::MeshCache meshes;
+  const project::LoadedProject lp = project::loadProject(path, meshes);
+  if (!lp.diagnostics.empty()) std::cerr << lp.diagnostics.formatAll();
+  if (!lp.ok()) return kInputError;
+  std::cerr << path << ": ok (" << lp.project->skills.size() << " skills, "
+            << lp.problem->objects.size() << " objects)\n";
+  return kSuccess;
+}
+
+int runPlan(const PlanCommandOptions& o, const StopToken& stop) {
+  scene::MeshCache meshes;
+  const project::LoadedProject lp = project::loadProject(o.project, meshes);
+  if (!lp.diagnostics.empty()) std::cerr << lp.diagnostics.formatAll();
+  if (!lp.ok()) return kInputError;
+
+  tamp::PlanOptions po;
+  po.budget = o.timeLimit && *o.timeLimit > 0 ? Budget::seconds(*o.timeLimit, stop)
+                                              : Budget().withToken(stop);
+  po.seed = o.seed;
+  if (o.noFailureReasoning) po.failureReasoning = false;
+  if (o.verbose)
+    po.progress = [](const ProgressEvent& e) {
+      std::cerr << "[" << e.kind << "] " << e.message << "\n";
+    };
+  const tamp::PlanResult r = tamp::plan(lp, po);
+
+  if (!o.outDir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.outDir, ec);
+    const std::string logPath = (std::filesystem::path(o.outDir) / "log.json").string();
+    if (!writeFileAtomically(logPath, tamp::refinementLogJson(r.log)))
+      std::cerr << "tasp plan: cannot write " << logPath << "\n";
+    if (r.plan) {
+      const auto dir = std::filesystem::path(o.outDir);
+      if (!writeFileAtomically((dir / "plan.json").string(), tamp::refinedPlanJson(*r.plan)) ||
+          !writeFileAtomically((dir / "plan.txt").string(), r.plan->symbolicPlan()))
+        std::cerr << "tasp plan: cannot write the plan into " << o.outDir << "\n";
+    }
+  }
+
+  const auto& t = r.log.timings;
+  const std::string timing = seconds(t.total) + " (task planning " + seconds(t.taskPlanning) +
+                             ", refinement " + seconds(t.refinement) + ", explanation " +
+                             seconds(t.explanation) + ")";
+  std::string learned;
+  for (const auto& l : r.log.learned) learned += " " + l.fact;
+  if (!r.plan) {
+    std::cerr << "tasp plan: " << tamp::toString(r.status) << ": " << r.reason << "\n"
+              << "tasp plan: " << r.log.taskPlans.size() << " task plans, " << r.log.attempts.size()
+              << " refinement attempts, learned:" << (learned.empty() ? " nothing" : learned)
+              << "; " << timing << "\n";
+    return exitFor(r.status);
+  }
+  std::cout << r.plan->symbolicPlan();
+  std::map<std::string, int> perSkill;
+  for (const auto& a : r.plan->actions) ++perSkill[a.skill.empty() ? "(symbolic)" : a.skill];
+  std::string skills;
+  for (const auto& [k, v] : perSkill)
+    skills += (skills.empty() ? "" : ", ") + std::to_string(v) + " " + k;
+  std::cerr << "tasp plan: solved, " << r.plan->actions.size() << " actions (" << skills << "), "
+            << r.log.taskPlans.size()
+            << " task plans, learned:" << (learned.empty() ? " nothing" : learned) << "; " << timing
+            << "; " << seconds(r.plan->duration) << " of motion\n";
+  if (o.check) {
+    const tamp::CheckResult c = tamp::checkRefinedPlan(lp, *r.plan, r.plan->resolution);
+    if (!c.valid) {
+      std::cerr << "tasp plan: the independent check FAILED:\n";
+      for (const auto& p : c.problems) std::cerr << "  " << p << "\n";
+      return kInternalError;
+    }
+    std::cerr << "tasp plan: independent check passed (" << c.trajectoriesChecked
+              << " trajectories, " << c.statesChecked << " states at " << r.plan->resolution
+              << ")\n";
+  }
+  return kSuccess;
+}
+
+}  // namespace tasp::cli

@@ -1,0 +1,23 @@
+#pragma once
+// `tasp plan` and `tasp project check`: the TASP planner on a project file.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "tasp/common/budget.hpp"
+
+namespace tasp::cli {
+
+struct PlanCommandOptions {
+  std::string project;
+  std::optional<double> timeLimit;    // overrides the project's planner.time_limit
+  std::optional<std::uint64_t> seed;  // overrides planner.seed
+  std::string outDir;                 // plan.json, log.json, plan.txt
+  bool noFailureReasoning = false;
+  bool check = true;     // re-verify the plan with the independent checker
+  bool verbose = false;  // progress events on stderr
+};
+int runPlan(const PlanCommandOptions& o, const StopToken& stop);
+int runProjectCheck(const std::string& project);
+
+}  // namespace tasp::cli

@@ -1,0 +1,68 @@
+#pragma once
+// core/skills skill specifications: a skill is a parameterised option
+// <Theta, I, beta, pi> bound to a PDDL action (paper §III); its Composable
+// Interaction Primitive adds the head and tail motion plans and the
+// kinematic projection lambda, the envelopes (envelope.hpp). Authored in a
+// project file (core/project reads and writes these).
+#include <string>
+#include <vector>
+
+#include "tasp/common/diagnostics.hpp"
+#include "tasp/scene/transform.hpp"
+#include "tasp/skills/envelope.hpp"
+
+namespace tasp::skills {
+
+enum class SkillKind {
+  Navigation,     // GoTo: base planning on the occupancy grid
+  MotionPlanned,  // Pick, Place, Grasp: grasp/placement sets, IK + OMPL
+  Playback,       // an object-relative end-effector path, tracked with IK
+  BlackBox,       // the planner sees only the envelope
+};
+const char* kindName(SkillKind kind);  // "navigation", "motion", "playback", "black_box"
+
+// How a skill runs at execution time (`tasp execute`).
+struct Execution {
+  // Built-in simulated black box: realises the nominal effect, with the end
+  // state perturbed by Gaussian noise (metres/radians, standard deviation)
+  // and failing with the given probability.
+  bool builtin = true;
+  double noise = 0;
+  double failureRate = 0;
+  // External program over the JSON protocol (docs/skill-protocol.md).
+  std::string program;  // path relative to the project file, resolved on load
+  std::vector<std::string> args;
+  double timeout = 10;  // seconds
+  SourceRange where;
+};
+
+struct SkillSpec {
+  std::string name;    // "Erase"
+  std::string action;  // PDDL action it refines, "erase"
+  SkillKind kind = SkillKind::BlackBox;
+  // Names for the action's parameters, in order; the envelope refers to these.
+  // Their number must equal the action's arity.
+  std::vector<std::string> parameters;
+  InitiationEnvelope initiation;
+  TerminationEnvelope termination;
+  // Playback: the end-effector path (tool poses in the frame of
+  // `initiation.endEffector.relativeTo`), read from `path_file` or inline `path`.
+  std::vector<scene::Transform> path;
+  std::string pathFile;  // as written in the project ("" when inline)
+  // Failure reasoning: the parameter an obstruction found while refining this
+  // skill is about, i.e. `(blocks ?obstacle <target>)`. "" = the base or
+  // end-effector envelope's relativeTo.
+  std::string obstructionTarget;
+  Execution execution;
+  SourceRange where;  // the skill's entry in the project file
+};
+
+// Grasp and placement sets of one object (motion-planned skills).
+struct ObjectSpec {
+  std::string name;
+  std::vector<scene::Transform> grasps;      // tool frame in the object's frame
+  std::vector<scene::Transform> placements;  // object frame in this surface's frame
+  SourceRange where;
+};
+
+}  // namespace tasp::skills

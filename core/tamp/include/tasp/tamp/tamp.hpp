@@ -1,0 +1,146 @@
+#pragma once
+// core/tamp: the TASP loop (paper §IV-B, ATAM-style).
+//
+//   1. Plan symbolically from the current abstract state (core/grounding +
+//      core/symbolic).
+//   2. Refine the task plan action by action: each action's skill is a CIP
+//      (core/skills) refined for up to `samples_per_action` initiation
+//      samples; when every sample of an action fails, backtrack to the
+//      previous action's next sample.
+//   3. Failure reasoning: when an action cannot be refined, ask why in object
+//      terms. Every scene entity the failed attempts collided with that is
+//      also a PDDL object is a candidate; a candidate explains the failure
+//      when refining again with it left out succeeds. Each explanation
+//      becomes a fact of the domain's own vocabulary,
+//      `(<obstruction_predicate> ?obstacle ?target)`, added to the abstract
+//      state before that action; the refined prefix is kept and the loop
+//      replans from there. Failures without an object explanation (no IK,
+//      outside the envelope, a wall in the way) drive backtracking only.
+//   4. Stop on a refined plan, an unsolvable abstract state, the budget or
+//      cancellation. Every attempt is logged.
+//
+// Deterministic for a given seed: samples draw from generators seeded from
+// (seed, task plan, step, sample), and the symbolic search is deterministic.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tasp/common/budget.hpp"
+#include "tasp/common/progress.hpp"
+#include "tasp/project/project.hpp"
+#include "tasp/skills/refine.hpp"
+
+namespace tasp::collision {
+class CollisionWorld;
+}
+
+namespace tasp::tamp {
+
+// One refined action of the plan.
+struct RefinedAction {
+  std::string action;             // PDDL action, "goto"
+  std::vector<std::string> args;  // its arguments
+  std::string skill;              // skill name, "GoTo"; "" for a symbolic-only action
+  skills::SkillKind kind = skills::SkillKind::BlackBox;
+  std::vector<skills::Segment> segments;  // head, skill..., tail, on one timeline
+  std::vector<std::string> stateBefore;   // symbolic state (sorted ground atoms)
+  std::vector<std::string> stateAfter;
+  std::vector<std::string>
+      worldChanges;           // "d1.hinge: 0 -> 2.7", "e1 attached to spot/arm_link_wr1"
+  double start = 0, end = 0;  // seconds on the plan's timeline
+  int sample = 0;             // the initiation sample that refined it
+  [[nodiscard]] std::string text() const;  // "(goto spot dock c1)"
+};
+
+// The result: immutable once returned.
+struct RefinedPlan {
+  std::shared_ptr<const scene::Scene> scene;
+  int robot = -1;
+  std::vector<RefinedAction> actions;
+  std::vector<std::string> learnedFacts;  // every fact failure reasoning added
+  double duration = 0;                    // seconds of motion on the timeline
+  std::uint64_t seed = 0;
+  double resolution = 0.02;                        // collision-check resolution used
+  [[nodiscard]] std::string symbolicPlan() const;  // IPC format, "; cost = N"
+};
+
+struct TaskPlanRecord {
+  int index = 0;     // 1-based
+  int fromStep = 0;  // the step it was planned from (0 = the initial state)
+  std::vector<std::string> actions;
+  std::vector<std::string> addedFacts;  // facts learned just before it was planned
+  double seconds = 0;
+  std::string outcome;  // "refined", "learned (blocks d1 b1) at step 7", "backtracked out", ...
+};
+
+struct LogAttempt {
+  int taskPlan = 0;  // 1-based
+  int step = 0;      // 0-based index in the whole plan
+  std::string action;
+  std::string skill;
+  skills::Attempt attempt;
+  bool explanation = false;          // a re-run made to explain a failure
+  std::vector<std::string> ignored;  // what that re-run left out
+};
+
+struct LearnedFact {
+  int taskPlan = 0;
+  int step = 0;
+  std::string fact;     // "(blocks d1 b1)"
+  std::string because;  // the failed check and contacts it explains
+};
+
+struct Timings {
+  double total = 0, taskPlanning = 0, refinement = 0, explanation = 0;
+};
+
+struct RefinementLog {
+  std::vector<TaskPlanRecord> taskPlans;
+  std::vector<LogAttempt> attempts;
+  std::vector<LearnedFact> learned;
+  Timings timings;
+  std::uint64_t seed = 0;
+};
+
+enum class PlanStatus { Solved, Unsolvable, TimeLimit, Cancelled, InputError, Failed };
+const char* toString(PlanStatus status);
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::Failed;
+  std::string reason;  // why there is no plan (or "" when solved)
+  std::optional<RefinedPlan> plan;
+  RefinementLog log;
+};
+
+struct PlanOptions {
+  Budget budget;  // combined with the project's time_limit (the earlier wins)
+  ProgressSink progress;
+  std::optional<std::uint64_t> seed;     // overrides the project's
+  std::optional<bool> failureReasoning;  // overrides the project's
+};
+
+// Runs the TASP loop on a loaded project (LoadedProject::ok() must hold).
+PlanResult plan(const project::LoadedProject& project, const PlanOptions& options);
+
+// ----------------------------------------------------------------- check
+// Re-verifies a refined plan with code independent of the planner's: the
+// symbolic plan replayed by core/validate on the parsed task (valid, goal
+// reached); every trajectory collision-checked at `resolution` against the
+// bodies it declares; segments continuous; every initiation and termination
+// envelope satisfied where the skill starts and ends.
+struct CheckResult {
+  bool valid = false;
+  std::vector<std::string> problems;  // one line per violation
+  std::size_t trajectoriesChecked = 0, statesChecked = 0;
+};
+CheckResult checkRefinedPlan(const project::LoadedProject& project, const RefinedPlan& plan,
+                             double resolution);
+
+// ------------------------------------------------------------------ JSON
+// Versioned schemas, documented in docs/plan-format.md:
+// "tasp.refined-plan/1" and "tasp.refinement-log/1".
+std::string refinedPlanJson(const RefinedPlan& plan);
+std::string refinementLogJson(const RefinementLog& log);
+
+}  // namespace tasp::tamp

@@ -1,0 +1,172 @@
+// The TASP loop end to end on the shipped projects: plan shape, failure
+// reasoning, the independent checker, determinism, cancellation and
+// failures that must end with a reason.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "tasp/project/project.hpp"
+#include "tasp/scene/mesh.hpp"
+#include "tasp/tamp/tamp.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kProjects = TASP_PROJECTS;
+const fs::path kData = TASP_TEST_DATA;
+
+#if TASP_SANITIZED
+const std::vector<std::uint64_t> kSeeds{1};
+#else
+const std::vector<std::uint64_t> kSeeds{1, 2, 3, 4};
+#endif
+
+tasp::project::LoadedProject load(const fs::path& path) {
+  static tasp::scene::MeshCache meshes;
+  auto lp = tasp::project::loadProject(path.string(), meshes);
+  EXPECT_TRUE(lp.ok()) << lp.diagnostics.formatAll();
+  return lp;
+}
+
+const tasp::project::LoadedProject& spot() {
+  static const auto lp = load(kProjects / "spot-erase-board" / "project.yaml");
+  return lp;
+}
+
+tasp::tamp::PlanResult planSpot(std::uint64_t seed, std::optional<bool> reasoning = {}) {
+  tasp::tamp::PlanOptions o;
+  o.seed = seed;
+  o.failureReasoning = reasoning;
+  return tasp::tamp::plan(spot(), o);
+}
+
+std::vector<std::string> skillsOf(const tasp::tamp::RefinedPlan& p) {
+  std::vector<std::string> out;
+  for (const auto& a : p.actions) out.push_back(a.skill);
+  return out;
+}
+
+TEST(SpotEraseBoard, HasThePapersPlanShapeForSeveralSeeds) {
+  for (std::uint64_t seed : kSeeds) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto r = planSpot(seed);
+    ASSERT_EQ(r.status, tasp::tamp::PlanStatus::Solved) << r.reason;
+    ASSERT_TRUE(r.plan);
+    const auto skills = skillsOf(*r.plan);
+    EXPECT_EQ(skills.size(), 14u);
+    EXPECT_EQ(std::count(skills.begin(), skills.end(), "GoTo"), 7);
+    std::vector<std::string> others;
+    for (const auto& s : skills)
+      if (s != "GoTo") others.push_back(s);
+    const std::vector<std::string> paper{"OpenDrawer", "OpenDoor", "Pick", "Place",
+                                         "CloseDoor",  "Pick",     "Erase"};
+    EXPECT_EQ(others, paper);
+    // Every action has motion and a place on the timeline.
+    for (const auto& a : r.plan->actions) {
+      EXPECT_FALSE(a.segments.empty()) << a.text();
+      EXPECT_LE(a.start, a.end);
+    }
+    const auto check = tasp::tamp::checkRefinedPlan(spot(), *r.plan, 0.02);
+    EXPECT_TRUE(check.valid) << (check.problems.empty() ? "" : check.problems.front());
+    EXPECT_GT(check.statesChecked, 1000u);
+  }
+}
+
+TEST(SpotEraseBoard, LearnsThatTheOpenDoorBlocksTheBoard) {
+  const auto r = planSpot(1);
+  ASSERT_EQ(r.status, tasp::tamp::PlanStatus::Solved) << r.reason;
+  ASSERT_EQ(r.log.learned.size(), 1u);
+  EXPECT_EQ(r.log.learned[0].fact, "(blocks d1 b1)");
+  EXPECT_EQ(r.plan->learnedFacts, std::vector<std::string>{"(blocks d1 b1)"});
+  // The first task plan failed at GoTo(b1) against the open door's panel.
+  ASSERT_GE(r.log.taskPlans.size(), 2u);
+  EXPECT_EQ(r.log.taskPlans[0].outcome.rfind("learned (blocks d1 b1)", 0), 0u)
+      << r.log.taskPlans[0].outcome;
+  EXPECT_EQ(r.log.taskPlans[1].addedFacts, std::vector<std::string>{"(blocks d1 b1)"});
+  bool doorInTheWay = false;
+  for (const auto& a : r.log.attempts) {
+    if (a.attempt.success || a.explanation || a.action.find(" b1 ") == std::string::npos) continue;
+    for (const auto& c : a.attempt.contacts.contacts)
+      doorInTheWay = doorInTheWay || c.secondName == "d1/panel" || c.firstName == "d1/panel";
+  }
+  EXPECT_TRUE(doorInTheWay);
+  // The explanation re-ran the failure without the door, and that worked.
+  bool explained = false;
+  for (const auto& a : r.log.attempts)
+    explained = explained ||
+                (a.explanation && a.attempt.success && a.ignored == std::vector<std::string>{"d1"});
+  EXPECT_TRUE(explained);
+  // The door is shut when Spot goes to the board in the end.
+  const auto& acts = r.plan->actions;
+  auto close =
+      std::find_if(acts.begin(), acts.end(), [](const auto& a) { return a.skill == "CloseDoor"; });
+  ASSERT_NE(close, acts.end());
+  EXPECT_NE(std::find(close->worldChanges.begin(), close->worldChanges.end(), "d1.hinge: 2.7 -> 0"),
+            close->worldChanges.end());
+}
+
+TEST(SpotEraseBoard, SameSeedSamePlanAndTrajectories) {
+  const auto a = planSpot(2), b = planSpot(2);
+  ASSERT_TRUE(a.plan && b.plan);
+  EXPECT_EQ(tasp::tamp::refinedPlanJson(*a.plan), tasp::tamp::refinedPlanJson(*b.plan));
+}
+
+TEST(SpotEraseBoard, WithoutFailureReasoningReportsWhyInsteadOfAWrongPlan) {
+  const auto r = planSpot(1, false);
+  EXPECT_EQ(r.status, tasp::tamp::PlanStatus::Failed);
+  EXPECT_FALSE(r.plan);
+  EXPECT_NE(r.reason.find("(goto c1 b1 r1 r2)"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("d1/panel"), std::string::npos) << r.reason;
+  EXPECT_TRUE(r.log.learned.empty());
+}
+
+TEST(SpotEraseBoard, CancelledRunEndsPromptlyWithItsPartialLog) {
+  tasp::StopSource stop;
+  std::atomic<int> refined{0};
+  tasp::tamp::PlanOptions o;
+  o.budget = tasp::Budget().withToken(stop.token());
+  o.progress = [&](const tasp::ProgressEvent& e) {
+    if (e.kind == "tamp.refined" && ++refined == 3) stop.requestStop();
+  };
+  const auto r = tasp::tamp::plan(spot(), o);
+  EXPECT_EQ(r.status, tasp::tamp::PlanStatus::Cancelled) << r.reason;
+  EXPECT_FALSE(r.plan);
+  EXPECT_GE(r.log.attempts.size(), 3u);
+  EXPECT_EQ(refined.load(), 3);  // nothing refined after the stop
+}
+
+TEST(SpotEraseBoard, TimeLimitEndsTheRun) {
+  tasp::tamp::PlanOptions o;
+  o.budget = tasp::Budget::seconds(0.05);
+  const auto r = tasp::tamp::plan(spot(), o);
+  EXPECT_EQ(r.status, tasp::tamp::PlanStatus::TimeLimit) << r.reason;
+  EXPECT_FALSE(r.plan);
+}
+
+// The board walled in by a panel that is not a PDDL object: no object
+// explanation exists, so the loop must give up with the reason.
+TEST(SpotVariants, UnreachableBoardEndsWithAReason) {
+  const auto lp = load(kData / "projects" / "spot-variants" / "board-unreachable.yaml");
+  ASSERT_TRUE(lp.ok());
+  const auto r = tasp::tamp::plan(lp, {});
+  EXPECT_EQ(r.status, tasp::tamp::PlanStatus::Failed) << r.reason;
+  EXPECT_NE(r.reason.find("b1"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("guard"), std::string::npos) << r.reason;
+}
+
+// Symbolically impossible (nothing can close the door, so the
+// board stays blocked once that is known): the task planner proves it
+// once the obstruction is known.
+TEST(SpotVariants, SymbolicallyImpossibleIsUnsolvable) {
+  const auto lp = load(kData / "projects" / "spot-variants" / "door-cannot-close.yaml");
+  ASSERT_TRUE(lp.ok());
+  const auto r = tasp::tamp::plan(lp, {});
+  EXPECT_EQ(r.status, tasp::tamp::PlanStatus::Unsolvable) << r.reason;
+  EXPECT_NE(r.reason.find("(blocks d1 b1)"), std::string::npos) << r.reason;
+}
+
+}  // namespace
