@@ -170,3 +170,62 @@ TEST(SpotVariants, SymbolicallyImpossibleIsUnsolvable) {
 }
 
 }  // namespace
+
+namespace {
+
+const tasp::project::LoadedProject& bimanual() {
+  static const auto lp = load(kProjects / "bimanual-peanut-butter" / "project.yaml");
+  return lp;
+}
+
+TEST(BimanualPeanutButter, HasThePapersPlanForSeveralSeeds) {
+  for (std::uint64_t seed : kSeeds) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    tasp::tamp::PlanOptions o;
+    o.seed = seed;
+    const auto r = tasp::tamp::plan(bimanual(), o);
+    ASSERT_EQ(r.status, tasp::tamp::PlanStatus::Solved) << r.reason;
+    std::vector<std::string> steps;
+    for (const auto& a : r.plan->actions) steps.push_back(a.text());
+    const std::vector<std::string> paper{"(grasp left_hand j0)", "(open-jar right_hand j0)",
+                                         "(grasp right_hand k0)", "(scoop right_hand k0 j0)",
+                                         "(spread right_hand k0 b0)"};
+    EXPECT_EQ(steps, paper);
+    EXPECT_EQ(skillsOf(*r.plan),
+              (std::vector<std::string>{"Grasp", "Open", "Grasp", "Scoop", "Spread"}));
+    const auto check = tasp::tamp::checkRefinedPlan(bimanual(), *r.plan, 0.02);
+    EXPECT_TRUE(check.valid) << (check.problems.empty() ? "" : check.problems.front());
+    // The left hand still holds the jar when the right hand spreads.
+    EXPECT_NE(
+        std::find(r.plan->actions[0].worldChanges.begin(), r.plan->actions[0].worldChanges.end(),
+                  "j0 attached to dual/left_iiwa_link_ee"),
+        r.plan->actions[0].worldChanges.end());
+  }
+}
+
+TEST(BimanualVariants, JarFixedToTheTableEndsWithTheReason) {
+  const auto lp = load(kData / "projects" / "bimanual-variants" / "jar-fixed.yaml");
+  ASSERT_TRUE(lp.ok());
+  const auto r = tasp::tamp::plan(lp, {});
+  EXPECT_EQ(r.status, tasp::tamp::PlanStatus::Failed);
+  EXPECT_NE(r.reason.find("'j0' is fixed in the scene"), std::string::npos) << r.reason;
+}
+
+// A shipped project written back and read again is the same project.
+TEST(ShippedProjects, RoundTripThroughTheWriter) {
+  for (const auto& entry : fs::directory_iterator(kProjects)) {
+    const fs::path file = entry.path() / "project.yaml";
+    if (!fs::exists(file)) continue;
+    SCOPED_TRACE(file.string());
+    const auto lp = load(file);
+    ASSERT_TRUE(lp.project);
+    const std::string once = tasp::project::writeProject(*lp.project);
+    static tasp::scene::MeshCache meshes;
+    const auto again = tasp::project::loadProjectFromString(once, file.string(), meshes);
+    EXPECT_TRUE(again.ok()) << again.diagnostics.formatAll();
+    ASSERT_TRUE(again.project);
+    EXPECT_EQ(tasp::project::writeProject(*again.project), once);
+  }
+}
+
+}  // namespace

@@ -484,7 +484,7 @@ TEST(ProjectDiagnostics, UnknownKeys) {
               "resolution, failure_reasoning");
   expectError(r, 11, 5,
               "unknown key `initiaton` in skill; allowed keys: name, action, class, parameters, "
-              "initiation, termination, path_file, path, obstruction_target, execution");
+              "initiation, termination, path_file, path, obstruction_target, touches, tail, execution");
   expectError(r, 12, 43,
               "unknown key `z` in base; allowed keys: relative_to, x, y, facing, yaw, "
               "yaw_tolerance, within");
@@ -939,7 +939,7 @@ TEST(ProjectDiagnostics, UnknownProblemObjectIsLocatedInTheProblem) {
             "  (:init (hand-empty spot)) (:goal (open d1)))\n");
   LoadedProject r = dir.load(readFile(kMini / "project.yaml"));
   expectError(r, 4, 13,
-              "object `ghost` is not a robot, furniture, object, location or region of scene "
+              "object `ghost` is not a robot, furniture, object, location, region or end effector of scene "
               "`scene.yaml`",
               "problem.pddl");
   // e1 is movable in the scene but not in the problem: a warning at `scene:`.
@@ -958,7 +958,7 @@ TEST(ProjectDiagnostics, DomainConstantMustBeASceneEntity) {
   dir.write("domain.pddl", domain);
   LoadedProject r = dir.load(readFile(kMini / "project.yaml"));
   expectError(r, 5, 20,
-              "constant `attic` is not a robot, furniture, object, location or region of scene "
+              "constant `attic` is not a robot, furniture, object, location, region or end effector of scene "
               "`scene.yaml`",
               "domain.pddl");
   EXPECT_EQ(errorCount(r), 1u) << r.diagnostics.formatAll();

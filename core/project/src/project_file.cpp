@@ -48,9 +48,9 @@ constexpr std::array<std::string_view, 9> kPlannerKeys{
     "max_replans",       "task_planner", "motion_planner",
     "motion_time_limit", "resolution",   "failure_reasoning"};
 constexpr std::array<std::string_view, 2> kObjectKeys{"grasps", "placements"};
-constexpr std::array<std::string_view, 10> kSkillKeys{
-    "name",        "action",    "class", "parameters",         "initiation",
-    "termination", "path_file", "path",  "obstruction_target", "execution"};
+constexpr std::array<std::string_view, 12> kSkillKeys{
+    "name",        "action",    "class", "parameters",         "initiation", "termination",
+    "path_file",   "path",      "obstruction_target", "touches", "tail",     "execution"};
 constexpr std::array<std::string_view, 5> kInitiationKeys{"base", "end_effector", "holding",
                                                           "hand_empty", "gripper_opening"};
 constexpr std::array<std::string_view, 6> kTerminationKeys{"base",   "end_effector", "furniture",
@@ -321,7 +321,9 @@ class ProjectLoader {
     skills::EndEffectorEnvelope e;
     e.where = rangeOf(v.mark);
     if (const Value* x = f->get("name")) {
-      if (auto n = r_.name(*x)) {
+      if (auto n = r_.name(*x); n && !n->empty() && (*n)[0] == '?') {
+        e.endEffector = paramRef(*x, s, label);  // bound to an end effector by the action
+      } else if (n) {
         e.endEffector = *n;
         if (robot_ && !robot_->findEndEffector(*n)) {
           std::vector<std::string> names;
@@ -624,6 +626,18 @@ class ProjectLoader {
                label + " is a " + kindName(s.kind) + " skill; only playback skills follow a path");
 
     if (const Value* x = f->get("obstruction_target")) s.obstructionTarget = paramRef(*x, s, label);
+    if (const Value* x = f->get("touches"))
+      if (auto items = r_.list(*x, "parameters"))
+        for (const Value& item : *items) s.touches.push_back(paramRef(item, s, label));
+    if (const Value* x = f->get("tail")) {
+      if (auto t = r_.name(*x)) {
+        if (*t == "rest" || *t == "hold")
+          s.tailToRest = *t == "rest";
+        else
+          r_.error(x->mark, "`tail` of " + label + " must be `rest` or `hold`, got " +
+                                tasp::quoted(*t));
+      }
+    }
     if (const Value* x = f->get("execution")) execution(*x, s, label);
 
     kindChecks(s, label, *f, kindMark);
@@ -662,13 +676,14 @@ class ProjectLoader {
 
   [[nodiscard]] bool isSceneEntity(const std::string& name) const {
     const scene::Scene& s = *out_.scene;
-    return s.findRobot(name) || s.findObject(name) || s.findLocation(name) || s.findRegion(name);
+    return s.findRobot(name) || s.findObject(name) || s.findLocation(name) || s.findRegion(name) ||
+           (robot_ && robot_->findEndEffector(name));
   }
 
   void crossCheckObjects(const Value* sceneValue) {
     if (!out_.scene || !out_.domain) return;
     const std::string tail =
-        " is not a robot, furniture, object, location or region of " + sceneLabel();
+        " is not a robot, furniture, object, location, region or end effector of " + sceneLabel();
     for (const pddl::TypedName& c : out_.domain->constants)
       if (!isSceneEntity(c.name.text))
         r_.diagnostics().error(out_.domain->file, c.name.range,

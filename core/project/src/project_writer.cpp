@@ -226,6 +226,8 @@ void skill(std::string& out, const SkillSpec& s) {
   }
   if (!s.obstructionTarget.empty())
     out += "    obstruction_target: " + scalar(s.obstructionTarget) + "\n";
+  if (!s.touches.empty()) out += "    touches: " + names(s.touches) + "\n";
+  if (!s.tailToRest) out += "    tail: hold\n";
   out += "    execution: " + execution(s.execution) + "\n";
 }
 

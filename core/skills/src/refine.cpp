@@ -229,6 +229,7 @@ Transform backedOff(const Transform& tool, const scene::EndEffector& ee, double 
 }
 
 const scene::EndEffector* endEffectorFor(const Context& ctx, const std::string& name) {
+  if (!name.empty() && name[0] == '?') return ctx.robot.findEndEffector(ctx.arg(name));
   if (!name.empty()) return ctx.robot.findEndEffector(name);
   return ctx.robot.endEffectors.empty() ? nullptr : &ctx.robot.endEffectors.front();
 }
@@ -371,17 +372,20 @@ RefineOutcome refineMotion(Context& ctx, const SceneState& before, int sample) {
   const std::string objName = ctx.arg(picking ? spec.termination.attach : spec.termination.detach);
   auto obj = ctx.scene.findObject(objName);
   if (!obj) return ctx.fail("initiation", "invalid", "'" + objName + "' is not a scene object");
+  if (picking && !ctx.scene.objects[static_cast<std::size_t>(*obj)].movable)
+    return ctx.fail("initiation", "invalid",
+                    "'" + objName + "' is fixed in the scene (not movable): it cannot be picked up");
   const scene::EndEffector* ee = endEffectorFor(
       ctx, spec.initiation.endEffector ? spec.initiation.endEffector->endEffector : "");
-  if (!ee) return ctx.fail("initiation", "invalid", "the robot has no end effector");
+  if (!ee) return ctx.fail("initiation", "invalid", "the robot has no such end effector");
   const scene::JointGroup* group = ctx.robot.findGroup(ee->group);
   if (!group) return ctx.fail("initiation", "invalid", "end effector without a group");
 
   Transform tool;  // contact pose of the tool
   std::string what;
   if (picking) {
-    if (holdsAnything(before, ctx.req.robot))
-      return ctx.fail("initiation", "outside-envelope", "the hand is not empty");
+    if (holds(before, ctx.req.robot, *obj))
+      return ctx.fail("initiation", "outside-envelope", "'" + objName + "' is already held");
     const ObjectSpec* os = nullptr;
     for (const ObjectSpec& o : *ctx.req.objects)
       if (o.name == objName) os = &o;
@@ -393,8 +397,9 @@ RefineOutcome refineMotion(Context& ctx, const SceneState& before, int sample) {
            objName + "'";
   } else {
     const auto& att = before.attachment(*obj);
-    if (!att || att->robot != ctx.req.robot)
-      return ctx.fail("initiation", "outside-envelope", "'" + objName + "' is not in the hand");
+    if (!att || att->robot != ctx.req.robot || att->link != ee->link)
+      return ctx.fail("initiation", "outside-envelope",
+                      "'" + objName + "' is not in the hand " + ee->name);
     const std::string surface = ctx.arg(spec.termination.placeOn);
     const ObjectSpec* os = nullptr;
     for (const ObjectSpec& o : *ctx.req.objects)
@@ -402,53 +407,64 @@ RefineOutcome refineMotion(Context& ctx, const SceneState& before, int sample) {
     if (!os || os->placements.empty())
       return ctx.fail("initiation", "invalid", "no placements on '" + surface + "'");
     auto surfacePose = entityPose(before, surface);
-    if (!surfacePose)
-      return ctx.fail("initiation", "invalid", "'" + surface + "' is not in the scene");
+    if (!surfacePose) return ctx.fail("initiation", "invalid", "'" + surface + "' is not in the scene");
     const Transform objectGoal =
         *surfacePose * os->placements[static_cast<std::size_t>(sample) % os->placements.size()];
     // tool = link * tip, object = link * linkToObject.
     tool = objectGoal * att->linkToObject.inverse() * ee->tip;
     what = "placing '" + objName + "' on '" + surface + "'";
   }
-  const Transform pre = backedOff(tool, *ee, kApproachDistance);
+  // Picking: approach along the tool's axis, lift straight up. Placing:
+  // lower straight down, back off along the tool's axis.
+  const Transform above = Transform::fromTranslation({0, 0, kApproachDistance}) * tool;
+  const Transform backed = backedOff(tool, *ee, kApproachDistance);
+  const Transform pre = picking ? backed : above;
+  const Transform post = picking ? above : backed;
 
-  // Contact first (the object itself left out: the fingers close on it),
-  // then the pre-pose near it, seeded from the contact solution.
-  const collision::CollisionQuery withoutObject = ctx.query({*obj});
-  auto qContact = ik(ctx, before, *ee, tool, withoutObject, "initiation", what);
+  // Contact first (the object itself and what the skill touches left out:
+  // the fingers close on it), then the poses before and after, seeded from
+  // the contact solution.
+  std::vector<int> touchObjects{*obj}, touchRobots;
+  for (const std::string& t : spec.touches) {
+    if (auto o = ctx.scene.findObject(ctx.arg(t))) touchObjects.push_back(*o);
+    if (auto r = ctx.scene.findRobot(ctx.arg(t))) touchRobots.push_back(*r);
+  }
+  const collision::CollisionQuery inContact = ctx.query(touchObjects, touchRobots);
+  auto qContact = ik(ctx, before, *ee, tool, inContact, "initiation", what);
   if (!qContact) return ctx.out;
   SceneState seeded = before;
   setGroup(seeded, ctx.req.robot, *group, *qContact);
-  auto qPre = ik(ctx, seeded, *ee, pre, ctx.query(), "initiation", "the pre-pose of " + what, 10);
+  auto qPre = ik(ctx, seeded, *ee, pre, ctx.query(), "initiation", "the pose before " + what, 10);
   if (!qPre) return ctx.out;
+  SceneState afterContact = seeded;
+  if (picking)
+    afterContact.attach(*obj, ctx.req.robot, ee->link);
+  else
+    afterContact.detach(*obj);
+  auto qPost =
+      ik(ctx, afterContact, *ee, post, ctx.query(), "initiation", "the pose after " + what, 10);
+  if (!qPost) return ctx.out;
 
   auto head = planArm(ctx, before, *group, *qPre, SegmentKind::Head, "head", "to the pre-pose");
   if (!head) return ctx.out;
   SceneState atPre = before;
   setGroup(atPre, ctx.req.robot, *group, *qPre);
-  auto approach =
-      straightArm(ctx, atPre, *group, *qPre, *qContact, withoutObject, "skill", "approach");
+  auto approach = straightArm(ctx, atPre, *group, *qPre, *qContact, inContact, "skill",
+                              (picking ? "approach '" : "lower '") + objName + "'");
   if (!approach) return ctx.out;
-  SceneState atContact = atPre;
-  setGroup(atContact, ctx.req.robot, *group, *qContact);
-  if (picking)
-    atContact.attach(*obj, ctx.req.robot, ee->link);
-  else
-    atContact.detach(*obj);
-  auto retreat =
-      straightArm(ctx, atContact, *group, *qContact, *qPre, withoutObject, "skill", "retreat");
-  if (!retreat) return ctx.out;
-  SceneState afterSkill = atContact;
-  setGroup(afterSkill, ctx.req.robot, *group, *qPre);
-  auto tail = planArm(ctx, afterSkill, *group, restConfiguration(ctx.scene, ctx.req.robot, *group),
-                      SegmentKind::Tail, "tail", "back to rest");
+  auto leave = straightArm(ctx, afterContact, *group, *qContact, *qPost, inContact, "skill",
+                           (picking ? "lift '" : "release '") + objName + "'");
+  if (!leave) return ctx.out;
+  SceneState afterSkill = afterContact;
+  setGroup(afterSkill, ctx.req.robot, *group, *qPost);
+  ctx.out.segments = {std::move(*head), std::move(*approach), std::move(*leave)};
+  if (!spec.tailToRest) return ctx.succeed(std::move(afterSkill));
+  const auto rest = restConfiguration(ctx.scene, ctx.req.robot, *group);
+  auto tail = planArm(ctx, afterSkill, *group, rest, SegmentKind::Tail, "tail", "back to rest");
   if (!tail) return ctx.out;
   SceneState after = afterSkill;
-  setGroup(after, ctx.req.robot, *group, restConfiguration(ctx.scene, ctx.req.robot, *group));
-  approach->note = (picking ? "approach '" : "lower '") + objName + "'";
-  retreat->note = picking ? "lift '" + objName + "'" : "release '" + objName + "'";
-  ctx.out.segments = {std::move(*head), std::move(*approach), std::move(*retreat),
-                      std::move(*tail)};
+  setGroup(after, ctx.req.robot, *group, rest);
+  ctx.out.segments.push_back(std::move(*tail));
   return ctx.succeed(std::move(after));
 }
 
@@ -472,7 +488,12 @@ RefineOutcome refinePlayback(Context& ctx, const SceneState& before) {
   std::vector<int> heldObjects;
   if (!spec.termination.attach.empty())
     if (auto o = ctx.scene.findObject(ctx.arg(spec.termination.attach))) heldObjects.push_back(*o);
-  const collision::CollisionQuery pathQuery = ctx.query(heldObjects, moved);
+  std::vector<int> touchRobots = moved;
+  for (const std::string& t : spec.touches) {
+    if (auto o = ctx.scene.findObject(ctx.arg(t))) heldObjects.push_back(*o);
+    if (auto r = ctx.scene.findRobot(ctx.arg(t))) touchRobots.push_back(*r);
+  }
+  const collision::CollisionQuery pathQuery = ctx.query(heldObjects, touchRobots);
 
   // Track the path: the first pose from scratch, then each from the last.
   std::vector<std::vector<double>> qs;
@@ -528,11 +549,17 @@ RefineOutcome refinePlayback(Context& ctx, const SceneState& before) {
   setGroup(afterSkill, ctx.req.robot, *group, qs.back());
   if (auto err = applyFurniture(ctx, afterSkill, spec.termination.furniture, &skill.furniture))
     return ctx.fail("skill", "invalid", *err);
-  for (int o : heldObjects) afterSkill.attach(o, ctx.req.robot, ee->link);
+  if (!spec.termination.attach.empty())
+    if (auto o = ctx.scene.findObject(ctx.arg(spec.termination.attach)))
+      afterSkill.attach(*o, ctx.req.robot, ee->link);
   const collision::CollisionReport post = ctx.world.check(afterSkill, ctx.query());
   if (post.collision)
     return ctx.fail("post-skill", "post-skill-collision",
                     "after " + spec.name + ": " + post.describe(), post, qs.back());
+  if (!spec.tailToRest) {
+    ctx.out.segments = {std::move(*head), std::move(skill)};
+    return ctx.succeed(std::move(afterSkill));
+  }
   auto tail = planArm(ctx, afterSkill, *group, restConfiguration(ctx.scene, ctx.req.robot, *group),
                       SegmentKind::Tail, "tail", "back to rest");
   if (!tail) return ctx.out;
@@ -615,13 +642,13 @@ RefineOutcome refineBlackBox(Context& ctx, const SceneState& before, int sample)
   }
 
   std::optional<Segment> tail;
-  if (group && head) {
+  if (group && head && spec.tailToRest) {
     tail = planArm(ctx, afterSkill, *group, restConfiguration(ctx.scene, ctx.req.robot, *group),
                    SegmentKind::Tail, "tail", "back to rest");
     if (!tail) return ctx.out;
   }
   SceneState after = afterSkill;
-  if (group && head)
+  if (group && head && spec.tailToRest)
     setGroup(after, ctx.req.robot, *group, restConfiguration(ctx.scene, ctx.req.robot, *group));
   if (head) ctx.out.segments.push_back(std::move(*head));
   ctx.out.segments.push_back(std::move(skill));

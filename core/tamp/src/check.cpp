@@ -23,6 +23,13 @@ double wrap(double a) {
   return a;
 }
 
+// An envelope's end effector: a name, or a parameter bound to one.
+std::string eeName(const std::string& name, const skills::Binding& args) {
+  if (name.empty() || name[0] != '?') return name;
+  auto it = args.find(name);
+  return it == args.end() ? std::string() : it->second;
+}
+
 struct Checker {
   const project::LoadedProject& lp;
   const RefinedPlan& plan;
@@ -138,8 +145,9 @@ struct Checker {
     }
     const auto& inst = lp.scene->robots[static_cast<std::size_t>(plan.robot)];
     const scene::EndEffector* ee =
-        spec.initiation.endEffector ? inst.findEndEffector(spec.initiation.endEffector->endEffector)
-                                    : (inst.endEffectors.empty() ? nullptr : &inst.endEffectors[0]);
+        spec.initiation.endEffector
+            ? inst.findEndEffector(eeName(spec.initiation.endEffector->endEffector, args))
+            : (inst.endEffectors.empty() ? nullptr : &inst.endEffectors[0]);
     if (!spec.termination.attach.empty() && ee) {
       if (auto o = lp.scene->findObject(args.at(spec.termination.attach)))
         w.attach(*o, plan.robot, ee->link);
@@ -243,7 +251,7 @@ struct Checker {
             spec->kind == skills::SkillKind::BlackBox && !applied) {
           const auto& env = *spec->initiation.endEffector;
           const auto& inst = lp.scene->robots[static_cast<std::size_t>(plan.robot)];
-          const auto* ee = inst.findEndEffector(env.endEffector);
+          const auto* ee = inst.findEndEffector(eeName(env.endEffector, args));
           auto obj =
               skills::entityPose(w, args.count(env.relativeTo) ? args.at(env.relativeTo) : "");
           if (ee && obj &&

@@ -39,7 +39,7 @@ struct BaseEnvelope {
 // Where an end effector's tool frame must be: one of `poses` in the frame of
 // the object bound to `relativeTo`, within the tolerances.
 struct EndEffectorEnvelope {
-  std::string endEffector;  // scene end-effector name
+  std::string endEffector;  // scene end-effector name, or a parameter bound to one ("?hand")
   std::string relativeTo;   // parameter
   std::vector<scene::Transform> poses;
   double positionTolerance = 0.01;     // metres

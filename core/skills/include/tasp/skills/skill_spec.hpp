@@ -30,7 +30,7 @@ struct Execution {
   double noise = 0;
   double failureRate = 0;
   // External program over the JSON protocol (docs/skill-protocol.md).
-  std::string program;  // path relative to the project file, resolved on load
+  std::string program;  // as written, relative to the project file (checked on load)
   std::vector<std::string> args;
   double timeout = 10;  // seconds
   SourceRange where;
@@ -53,6 +53,14 @@ struct SkillSpec {
   // skill is about, i.e. `(blocks ?obstacle <target>)`. "" = the base or
   // end-effector envelope's relativeTo.
   std::string obstructionTarget;
+  // Arguments the skill is in contact with while it runs (the jar a knife
+  // dips into, the board an eraser presses on): left out of the skill's own
+  // checks, never out of the head or tail.
+  std::vector<std::string> touches;
+  // After the skill, the tail plans the arm back to its rest configuration
+  // (true), or the arm holds where the skill left it (false: a hand that
+  // keeps a jar up for the other hand to open).
+  bool tailToRest = true;
   Execution execution;
   SourceRange where;  // the skill's entry in the project file
 };

@@ -1,0 +1,767 @@
+// TASP planning benchmark. Prints figures, asserts nothing (not a CTest test).
+//   cmake --preset release && cmake --build --preset release --target tamp_bench
+//   build/release/tests/benchmarks/tamp_bench [--seeds N] [--project NAME]
+//       [--scaling-seeds K] [--rooms A..B] [--no-projects] [--no-scaling]
+//       [--keep-family DIR] [--no-sampling] [--sample-hz HZ]
+//
+// 1. Every shipped project (TASP_PROJECTS/*/project.yaml, found at run time)
+//    planned with seeds 1..N: success rate, total planning time (median, min,
+//    max, IQR), the medians of tamp::Timings' parts, plan length, refinement
+//    attempts, and the share of CPU time spent inside core/collision.
+// 2. Scaling: the Spot erase-board problem generated with N rooms in a row
+//    (docs/benchmarks.md describes the family), checked like
+//    `tasp project check` does, then planned with K seeds per N.
+//
+// Collision share. CollisionWorld exposes no timers, so the share is
+// measured from the outside by sampling: a SIGPROF timer (process CPU time,
+// --sample-hz per second) records, while tamp::plan runs, whether any frame
+// of the interrupted call stack lies in a function of namespace
+// tasp::collision (CollisionWorld and its internals; FCL is only reached from
+// there). Function extents come from this executable's ELF symbol table. If
+// the table is missing, the share is printed as "not measured".
+#include <elf.h>
+#include <execinfo.h>
+#include <fcntl.h>
+#include <link.h>
+#include <signal.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <sys/time.h>
+#include <ucontext.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tasp/collision/collision.hpp"
+#include "tasp/project/project.hpp"
+#include "tasp/scene/mesh.hpp"
+#include "tasp/tamp/tamp.hpp"
+
+using namespace tasp;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+const std::string kProjects = TASP_PROJECTS;
+
+// ------------------------------------------------------------ sampling
+namespace sampler {
+
+struct Range {
+  std::uintptr_t lo = 0, hi = 0;  // [lo, hi) at run time
+};
+std::vector<Range> gRanges;  // sorted, read-only once the timer runs
+std::atomic<bool> gActive{false};
+std::atomic<std::uint64_t> gTotal{0}, gCollision{0};
+bool gEnabled = false;
+std::string gStatus = "not measured";
+
+bool inCollision(std::uintptr_t pc) {
+  // Binary search over sorted, non-overlapping ranges (async-signal-safe).
+  std::size_t lo = 0, hi = gRanges.size();
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi) / 2;
+    if (pc < gRanges[mid].lo)
+      hi = mid;
+    else if (pc >= gRanges[mid].hi)
+      lo = mid + 1;
+    else
+      return true;
+  }
+  return false;
+}
+
+void onSample(int, siginfo_t*, void* context) {
+  if (!gActive.load(std::memory_order_relaxed)) return;
+  const int savedErrno = errno;
+  bool hit = false;
+  const auto* uc = static_cast<const ucontext_t*>(context);
+#if defined(__x86_64__)
+  hit = inCollision(static_cast<std::uintptr_t>(uc->uc_mcontext.gregs[REG_RIP]));
+#else
+  (void)uc;
+#endif
+  if (!hit) {
+    void* frames[96];
+    const int n = backtrace(frames, 96);
+    // Return addresses point after the call: look one byte back.
+    for (int i = 0; i < n && !hit; ++i)
+      hit = inCollision(reinterpret_cast<std::uintptr_t>(frames[i]) - 1);
+  }
+  gTotal.fetch_add(1, std::memory_order_relaxed);
+  if (hit) gCollision.fetch_add(1, std::memory_order_relaxed);
+  errno = savedErrno;
+}
+
+int findBias(dl_phdr_info* info, std::size_t, void* out) {
+  // The first object is the executable itself.
+  *static_cast<std::uintptr_t*>(out) = info->dlpi_addr;
+  return 1;
+}
+
+bool startsWith(const char* s, const char* prefix) {
+  return std::strncmp(s, prefix, std::strlen(prefix)) == 0;
+}
+
+// Collects the extents of every function of namespace tasp::collision from
+// the ELF symbol table of /proc/self/exe.
+bool loadRanges() {
+  const int fd = ::open("/proc/self/exe", O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || st.st_size < static_cast<off_t>(sizeof(Elf64_Ehdr))) {
+    ::close(fd);
+    return false;
+  }
+  const auto size = static_cast<std::size_t>(st.st_size);
+  void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (map == MAP_FAILED) return false;
+  const auto* base = static_cast<const unsigned char*>(map);
+  const auto* eh = reinterpret_cast<const Elf64_Ehdr*>(base);
+  bool ok = std::memcmp(eh->e_ident, ELFMAG, SELFMAG) == 0 && eh->e_ident[EI_CLASS] == ELFCLASS64 &&
+            eh->e_shoff != 0 && eh->e_shoff + eh->e_shnum * sizeof(Elf64_Shdr) <= size;
+  std::uintptr_t bias = 0;
+  dl_iterate_phdr(findBias, &bias);
+  if (ok) {
+    const auto* sh = reinterpret_cast<const Elf64_Shdr*>(base + eh->e_shoff);
+    for (int pass = 0; pass < 2 && gRanges.empty(); ++pass) {
+      const Elf64_Word want = pass == 0 ? SHT_SYMTAB : SHT_DYNSYM;
+      for (int i = 0; i < eh->e_shnum; ++i) {
+        if (sh[i].sh_type != want || sh[i].sh_link >= eh->e_shnum) continue;
+        const Elf64_Shdr& strs = sh[sh[i].sh_link];
+        if (sh[i].sh_offset + sh[i].sh_size > size || strs.sh_offset + strs.sh_size > size)
+          continue;
+        const auto* syms = reinterpret_cast<const Elf64_Sym*>(base + sh[i].sh_offset);
+        const std::size_t count = sh[i].sh_size / sizeof(Elf64_Sym);
+        const char* names = reinterpret_cast<const char*>(base + strs.sh_offset);
+        for (std::size_t k = 0; k < count; ++k) {
+          const Elf64_Sym& s = syms[k];
+          if (ELF64_ST_TYPE(s.st_info) != STT_FUNC || s.st_size == 0 || s.st_value == 0 ||
+              s.st_name >= strs.sh_size)
+            continue;
+          const char* name = names + s.st_name;
+          // Functions, members, local entities and lambdas of tasp::collision
+          // (and their .cold parts), by their mangled prefix.
+          if (startsWith(name, "_ZN4tasp9collision") || startsWith(name, "_ZNK4tasp9collision") ||
+              startsWith(name, "_ZZN4tasp9collision") || startsWith(name, "_ZZNK4tasp9collision"))
+            gRanges.push_back({bias + s.st_value, bias + s.st_value + s.st_size});
+        }
+      }
+    }
+  }
+  ::munmap(map, size);
+  std::sort(gRanges.begin(), gRanges.end(),
+            [](const Range& a, const Range& b) { return a.lo < b.lo; });
+  // Merge overlaps (aliases of one function).
+  std::vector<Range> merged;
+  for (const Range& r : gRanges) {
+    if (!merged.empty() && r.lo < merged.back().hi)
+      merged.back().hi = std::max(merged.back().hi, r.hi);
+    else
+      merged.push_back(r);
+  }
+  gRanges = std::move(merged);
+  return !gRanges.empty();
+}
+
+void start(double hz) {
+  if (hz <= 0) {
+    gStatus = "not measured (sampling off)";
+    return;
+  }
+  if (!loadRanges()) {
+    gStatus = "not measured (no symbol table for tasp::collision in this executable)";
+    return;
+  }
+  // Sanity check: a known function of tasp::collision must be in a range.
+  const auto probe = reinterpret_cast<std::uintptr_t>(&collision::computeAllowedCollisions);
+  if (!inCollision(probe)) {
+    gStatus = "not measured (symbol table does not match the loaded code)";
+    gRanges.clear();
+    return;
+  }
+  void* warm[4];
+  (void)backtrace(warm, 4);  // loads the unwinder outside the signal handler
+  struct sigaction sa {};
+  sa.sa_sigaction = onSample;
+  sa.sa_flags = SA_SIGINFO | SA_RESTART;
+  sigemptyset(&sa.sa_mask);
+  if (sigaction(SIGPROF, &sa, nullptr) != 0) {
+    gStatus = "not measured (sigaction failed)";
+    return;
+  }
+  const long usec = std::max(1L, static_cast<long>(1e6 / hz));
+  itimerval it{};
+  it.it_interval.tv_sec = usec / 1000000;
+  it.it_interval.tv_usec = usec % 1000000;
+  it.it_value = it.it_interval;
+  if (setitimer(ITIMER_PROF, &it, nullptr) != 0) {
+    gStatus = "not measured (setitimer failed)";
+    return;
+  }
+  gEnabled = true;
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                "sampled: SIGPROF every %ld us of CPU time, stack walked, %zu function ranges of "
+                "tasp::collision",
+                usec, gRanges.size());
+  gStatus = buf;
+}
+
+void stop() {
+  if (!gEnabled) return;
+  itimerval it{};
+  setitimer(ITIMER_PROF, &it, nullptr);
+  gActive = false;
+}
+
+}  // namespace sampler
+
+// ------------------------------------------------------------- helpers
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Linear-interpolated quantile (type 7).
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(pos);
+  const double f = pos - static_cast<double>(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+double median(const std::vector<double>& v) { return quantile(v, 0.5); }
+
+std::string num(double v, const char* format = "%.3f") {
+  if (std::isnan(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+bool writeFile(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  return static_cast<bool>(out);
+}
+
+// One seeded run of tamp::plan.
+struct Run {
+  tamp::PlanStatus status = tamp::PlanStatus::Failed;
+  std::string reason;
+  tamp::Timings timings;
+  double wall = 0;  // the whole tamp::plan call (collision world set-up included)
+  std::size_t length = 0, taskPlans = 0, attempts = 0, explanationAttempts = 0;
+  std::uint64_t samples = 0, collisionSamples = 0;
+};
+
+Run planOnce(const project::LoadedProject& lp, std::uint64_t seed) {
+  tamp::PlanOptions po;
+  po.seed = seed;
+  const std::uint64_t t0 = sampler::gTotal.load(), c0 = sampler::gCollision.load();
+  const auto w0 = Clock::now();
+  sampler::gActive = true;
+  tamp::PlanResult r = tamp::plan(lp, po);
+  sampler::gActive = false;
+  Run run;
+  run.wall = secondsSince(w0);
+  run.samples = sampler::gTotal.load() - t0;
+  run.collisionSamples = sampler::gCollision.load() - c0;
+  run.status = r.status;
+  run.reason = r.reason;
+  run.timings = r.log.timings;
+  run.taskPlans = r.log.taskPlans.size();
+  run.attempts = r.log.attempts.size();
+  for (const auto& a : r.log.attempts) run.explanationAttempts += a.explanation ? 1 : 0;
+  if (r.plan) run.length = r.plan->actions.size();
+  return run;
+}
+
+struct Summary {
+  std::size_t runs = 0, solved = 0;
+  double totalMed = 0, totalMin = 0, totalMax = 0, totalIqr = 0;
+  double taskMed = 0, refineMed = 0, explainMed = 0, setupMed = 0;
+  double lengthMed = 0, lengthMin = 0, lengthMax = 0, attemptsMed = 0, explAttemptsMed = 0;
+  double perActionMed = 0;
+  std::uint64_t samples = 0, collisionSamples = 0;
+  std::string firstFailure;
+};
+
+Summary summarize(const std::vector<Run>& runs) {
+  Summary s;
+  s.runs = runs.size();
+  std::vector<double> total, task, refine, explain, setup, length, attempts, expl, perAction;
+  for (const Run& r : runs) {
+    total.push_back(r.timings.total);
+    task.push_back(r.timings.taskPlanning);
+    refine.push_back(r.timings.refinement);
+    explain.push_back(r.timings.explanation);
+    setup.push_back(r.wall - r.timings.total);
+    attempts.push_back(static_cast<double>(r.attempts));
+    expl.push_back(static_cast<double>(r.explanationAttempts));
+    s.samples += r.samples;
+    s.collisionSamples += r.collisionSamples;
+    if (r.status == tamp::PlanStatus::Solved) {
+      ++s.solved;
+      length.push_back(static_cast<double>(r.length));
+      perAction.push_back(r.timings.total / static_cast<double>(std::max<std::size_t>(1, r.length)));
+    } else if (s.firstFailure.empty()) {
+      s.firstFailure = std::string(tamp::toString(r.status)) + ": " + r.reason;
+    }
+  }
+  s.totalMed = median(total);
+  s.totalMin = total.empty() ? 0 : *std::min_element(total.begin(), total.end());
+  s.totalMax = total.empty() ? 0 : *std::max_element(total.begin(), total.end());
+  s.totalIqr = quantile(total, 0.75) - quantile(total, 0.25);
+  s.taskMed = median(task);
+  s.refineMed = median(refine);
+  s.explainMed = median(explain);
+  s.setupMed = median(setup);
+  s.lengthMed = median(length);
+  s.lengthMin = length.empty() ? std::nan("") : *std::min_element(length.begin(), length.end());
+  s.lengthMax = length.empty() ? std::nan("") : *std::max_element(length.begin(), length.end());
+  s.attemptsMed = median(attempts);
+  s.explAttemptsMed = median(expl);
+  s.perActionMed = median(perAction);
+  return s;
+}
+
+std::string collisionShare(const Summary& s) {
+  if (!sampler::gEnabled) return "n/m";
+  if (s.samples == 0) return "-";
+  return num(100.0 * static_cast<double>(s.collisionSamples) / static_cast<double>(s.samples),
+             "%.0f%%") +
+         " (" + std::to_string(s.samples) + ")";
+}
+
+std::string lengthText(const Summary& s) {
+  if (s.solved == 0) return "-";
+  std::string t = num(s.lengthMed, "%.0f");
+  if (s.lengthMin != s.lengthMax)
+    t += " [" + num(s.lengthMin, "%.0f") + "-" + num(s.lengthMax, "%.0f") + "]";
+  return t;
+}
+
+// `tasp project check` on a loaded project: its diagnostics, then the
+// scene's initial state checked for collisions like `tasp scene check`.
+bool checkProject(const std::string& path, const project::LoadedProject& lp) {
+  if (!lp.diagnostics.empty()) std::printf("%s", lp.diagnostics.formatAll().c_str());
+  if (!lp.ok()) {
+    std::printf("%s: project check FAILED\n", path.c_str());
+    return false;
+  }
+  collision::CollisionWorld world(lp.scene);
+  collision::CollisionQuery q;
+  q.allContacts = true;
+  const collision::CollisionReport rep = world.check(scene::SceneState(lp.scene), q);
+  if (rep.collision) {
+    std::printf("%s: the initial state is in collision: %s\n", path.c_str(),
+                rep.describe().c_str());
+    return false;
+  }
+  return true;
+}
+
+// ------------------------------------------------------ shipped projects
+void projectTable(int seeds, const std::string& only) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(kProjects, ec)) {
+    const fs::path p = e.path() / "project.yaml";
+    if (e.is_directory() && fs::exists(p)) files.push_back(p);
+  }
+  std::sort(files.begin(), files.end());
+  if (!only.empty()) {
+    std::erase_if(files, [&](const fs::path& p) { return p.parent_path().filename() != only; });
+    if (files.empty()) {
+      std::printf("no project `%s` under %s\n", only.c_str(), kProjects.c_str());
+      return;
+    }
+  }
+  std::printf("\n## Shipped projects (%s/*/project.yaml), seeds 1..%d\n\n", kProjects.c_str(),
+              seeds);
+  std::printf(
+      "Times in seconds (tamp::Timings, all runs); length over solved runs; attempts = refinement\n"
+      "attempts in the log (explanation re-runs in parentheses); setup = tamp::plan wall time\n"
+      "outside Timings.total (collision world); coll = share of sampled CPU time inside\n"
+      "tasp::collision (number of samples).\n\n");
+  std::printf("| %-24s | %7s | %6s | %6s | %6s | %6s | %6s | %6s | %7s | %6s | %6s | %9s | %-12s |\n",
+              "project", "solved", "median", "min", "max", "IQR", "task", "refine", "explain",
+              "setup", "length", "attempts", "coll");
+  std::printf("|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(26, '-').c_str(),
+              std::string(9, '-').c_str(), std::string(8, '-').c_str(),
+              std::string(8, '-').c_str(), std::string(8, '-').c_str(),
+              std::string(8, '-').c_str(), std::string(8, '-').c_str(),
+              std::string(8, '-').c_str(), std::string(9, '-').c_str(),
+              std::string(8, '-').c_str(), std::string(8, '-').c_str(),
+              std::string(11, '-').c_str(), std::string(14, '-').c_str());
+  std::vector<std::string> notes;
+  for (const fs::path& file : files) {
+    const std::string name = file.parent_path().filename().string();
+    scene::MeshCache meshes;
+    const project::LoadedProject lp = project::loadProject(file.string(), meshes);
+    if (!lp.ok()) {
+      std::printf("| %-24s | %7s | %s\n", name.c_str(), "-", "does not load (below)");
+      std::fflush(stdout);
+      notes.push_back(name + ": does not load:\n" + lp.diagnostics.formatAll());
+      continue;
+    }
+    std::vector<Run> runs;
+    for (int s = 1; s <= seeds; ++s) {
+      runs.push_back(planOnce(lp, static_cast<std::uint64_t>(s)));
+      std::fprintf(stderr, "%s seed %d: %s %.3f s\n", name.c_str(), s,
+                   tamp::toString(runs.back().status), runs.back().timings.total);
+    }
+    const Summary m = summarize(runs);
+    const std::string solved = std::to_string(m.solved) + "/" + std::to_string(m.runs);
+    const std::string att = num(m.attemptsMed, "%.0f") + " (" + num(m.explAttemptsMed, "%.0f") + ")";
+    std::printf(
+        "| %-24s | %7s | %6s | %6s | %6s | %6s | %6s | %6s | %7s | %6s | %6s | %9s | %-12s |\n",
+        name.c_str(), solved.c_str(), num(m.totalMed).c_str(), num(m.totalMin).c_str(),
+        num(m.totalMax).c_str(), num(m.totalIqr).c_str(), num(m.taskMed).c_str(),
+        num(m.refineMed).c_str(), num(m.explainMed).c_str(), num(m.setupMed).c_str(),
+        lengthText(m).c_str(), att.c_str(), collisionShare(m).c_str());
+    std::fflush(stdout);
+    if (m.solved < m.runs) notes.push_back(name + ": first failure: " + m.firstFailure);
+  }
+  if (!notes.empty()) {
+    std::printf("\n");
+    for (const auto& n : notes) std::printf("%s\n", n.c_str());
+  }
+}
+
+// ------------------------------------------------------------- scaling
+// The Spot erase-board problem with `rooms` 4 m x 4 m rooms in a row along
+// x: room ri spans x in [4(i-2), 4(i-1)], y in [-4, 4] (r1 and r2 are the
+// shipped scene's rooms). Between ri and ri+1 a wall at x = 4(i-1) with a
+// 1.2 m door frame centred on y = 0 holds door di (room_door.urdf, closed,
+// swinging into ri+1; opened from ri, closed from ri+1). Spot's dock and the
+// chest of drawers c1 with the eraser e1 in its top drawer are in r1; the
+// board b1 hangs beside the last door in the last room, where that door lies
+// when open, and the filing cabinet f1 stands near it. rooms = 2 gives the
+// shipped problem and scene.
+struct Family {
+  std::string domain;       // the shipped domain.pddl, used unchanged
+  project::Project skills;  // the shipped project: skills, objects, planner settings
+};
+
+std::string sceneText(int rooms, const std::string& models, const std::string& acm) {
+  std::ostringstream s;
+  const double xWest = -4, xEast = 4.0 * (rooms - 1);
+  const double xLast = 4.0 * (rooms - 2);  // the last door's wall
+  s << "# Spot erase-board family, " << rooms << " rooms (generated by tamp_bench).\n"
+    << "robots:\n"
+    << "  - name: spot\n"
+    << "    urdf: " << models << "/spot_arm/spot_arm.urdf\n"
+    << "    base: {xyz: [-3.0, -2.5, 0.51]}\n"
+    << "    mobile: true\n"
+    << "    footprint_radius: 0.3\n"
+    << "    initial: {fl_hy: 0.8, fl_kn: -1.6, fr_hy: 0.8, fr_kn: -1.6,\n"
+    << "              hl_hy: 0.8, hl_kn: -1.6, hr_hy: 0.8, hr_kn: -1.6,\n"
+    << "              arm_sh1: -3.1, arm_el0: 3.1}\n"
+    << "    groups:\n"
+    << "      base: {base: true}\n"
+    << "      arm: {joints: [arm_sh0, arm_sh1, arm_el0, arm_el1, arm_wr0, arm_wr1]}\n"
+    << "    end_effectors:\n"
+    << "      gripper: {link: arm_link_wr1, group: arm, tip: {xyz: [0.19, 0, 0]}}\n"
+    << "    allowed_collisions: " << acm << "\n"
+    << "articulated:\n";
+  for (int k = 1; k < rooms; ++k)
+    s << "  - name: d" << k << "\n"
+      << "    urdf: " << models << "/furniture/room_door/room_door.urdf\n"
+      << "    base: {xyz: [" << 4 * (k - 1) << ", 0, 0]}\n"
+      << "    joints: {hinge: 0.0}\n";
+  s << "  - name: c1\n"
+    << "    urdf: " << models << "/furniture/drawer_cabinet/drawer_cabinet.urdf\n"
+    << "    base: {xyz: [-3.2, 1.8, 0]}\n"
+    << "objects:\n";
+  for (int k = 1; k < rooms; ++k) {
+    const int x = 4 * (k - 1);
+    s << "  - {name: wall_s" << k << ", pose: {xyz: [" << x
+      << ", -2.3, 1.05]}, box: [0.1, 3.4, 2.1]}\n"
+      << "  - {name: wall_n" << k << ", pose: {xyz: [" << x
+      << ", 2.3, 1.05]}, box: [0.1, 3.4, 2.1]}\n";
+  }
+  s << "  - {name: wall_west, pose: {xyz: [" << xWest - 0.05 << ", 0, 1.05]}, box: [0.1, 8.2, 2.1]}\n"
+    << "  - {name: wall_east, pose: {xyz: [" << xEast + 0.05 << ", 0, 1.05]}, box: [0.1, 8.2, 2.1]}\n"
+    << "  - {name: wall_south, pose: {xyz: [" << (xWest + xEast) / 2 << ", -4.05, 1.05]}, box: ["
+    << xEast - xWest << ", 0.1, 2.1]}\n"
+    << "  - {name: wall_north, pose: {xyz: [" << (xWest + xEast) / 2 << ", 4.05, 1.05]}, box: ["
+    << xEast - xWest << ", 0.1, 2.1]}\n"
+    << "  - {name: b1, pose: {xyz: [" << xLast + 0.06 << ", -1.15, 1.2]}, box: [0.02, 0.8, 0.6]}\n"
+    << "  - {name: f1, pose: {xyz: [" << xLast + 1.2
+    << ", -3.3, 0.36], rpy: [0, 0, 1.5708]}, box: [0.5, 0.5, 0.72]}\n"
+    << "  - name: e1\n"
+    << "    pose: {xyz: [-3.184, 1.8, 0.369]}\n"
+    << "    box: [0.12, 0.05, 0.06]\n"
+    << "    movable: true\n"
+    << "    attached_to: {robot: c1, link: drawer_top}\n"
+    << "locations:\n"
+    << "  dock: {xyz: [-3.0, -2.5, 0]}\n"
+    << "regions:\n";
+  for (int i = 1; i <= rooms; ++i)
+    s << "  r" << i << ": {min: [" << 4 * (i - 2) << ", -4, 0], max: [" << 4 * (i - 1)
+      << ", 4, 2.1]}\n";
+  return s.str();
+}
+
+// The facts in the shipped problem's order, so that rooms = 2 is that problem.
+std::string problemText(int rooms) {
+  std::ostringstream s;
+  const std::string last = "r" + std::to_string(rooms);
+  s << "; Spot erase-board family, " << rooms << " rooms (generated by tamp_bench).\n"
+    << "(define (problem erase-board-" << rooms << "-rooms)\n"
+    << "  (:domain spot-erase)\n"
+    << "  (:objects dock - dock c1 - chest";
+  for (int k = 1; k < rooms; ++k) s << " d" << k;
+  s << " - door f1 - surface b1 - board e1 - eraser\n           ";
+  for (int i = 1; i <= rooms; ++i) s << " r" << i;
+  s << " - room)\n"
+    << "  (:init (at dock) (robot-in r1) (hand-empty)\n"
+    << "         (in-room dock r1) (in-room c1 r1)";
+  for (int k = 1; k < rooms; ++k)
+    s << "\n         (in-room d" << k << " r" << k << ") (in-room d" << k << " r" << k + 1 << ")";
+  s << "\n         (in-room f1 " << last << ") (in-room b1 " << last << ")";
+  for (int k = 1; k < rooms; ++k)
+    s << "\n         (connects d" << k << " r" << k << " r" << k + 1 << ") (connects d" << k
+      << " r" << k + 1 << " r" << k << ")";
+  for (int k = 1; k < rooms; ++k)
+    s << "\n         (opens-from d" << k << " r" << k << ") (closes-from d" << k << " r" << k + 1
+      << ")";
+  s << "\n         (in e1 c1))\n"
+    << "  (:goal (erased b1)))\n";
+  return s.str();
+}
+
+// Writes the family member into `dir`; returns the project file.
+std::string writeFamilyMember(const fs::path& dir, int rooms, const Family& family) {
+  fs::create_directories(dir);
+  const std::string models = kProjects + "/models";
+  const std::string acm = family.skills.resolve("spot.acm.yaml");
+  project::Project p = family.skills;
+  p.path = (dir / "project.yaml").string();
+  p.domainFile = family.domain;
+  p.problemFile = "problem.pddl";
+  p.sceneFile = "scene.yaml";
+  for (auto& skill : p.skills) {
+    if (!skill.pathFile.empty()) skill.pathFile = family.skills.resolve(skill.pathFile);
+    if (!skill.execution.program.empty())
+      skill.execution.program = family.skills.resolve(skill.execution.program);
+  }
+  if (!writeFile(dir / "scene.yaml", sceneText(rooms, models, acm)) ||
+      !writeFile(dir / "problem.pddl", problemText(rooms)) ||
+      !writeFile(dir / "project.yaml",
+                 "# Spot erase-board family, " + std::to_string(rooms) +
+                     " rooms (generated by tamp_bench from the shipped spot-erase-board project)\n" +
+                     project::writeProject(p)))
+    return "";
+  return p.path;
+}
+
+void scalingTable(int seeds, int minRooms, int maxRooms, const std::string& keepDir) {
+  std::printf("\n## Scaling: Spot erase-board with N rooms in a row, seeds 1..%d\n\n", seeds);
+  const std::string shipped = kProjects + "/spot-erase-board/project.yaml";
+  scene::MeshCache shippedMeshes;
+  const project::LoadedProject base = project::loadProject(shipped, shippedMeshes);
+  if (!base.ok()) {
+    std::printf("cannot generate the family: %s does not load:\n%s", shipped.c_str(),
+                base.diagnostics.formatAll().c_str());
+    return;
+  }
+  Family family{base.project->resolve(base.project->domainFile), *base.project};
+
+  fs::path root;
+  bool temporary = keepDir.empty();
+  if (temporary) {
+    std::string tmpl = (fs::temp_directory_path() / "tamp_bench_XXXXXX").string();
+    if (!::mkdtemp(tmpl.data())) {
+      std::printf("cannot create a temporary directory\n");
+      return;
+    }
+    root = tmpl;
+  } else {
+    root = keepDir;
+  }
+  std::printf("Generated into %s%s; domain %s (unchanged); skills, objects and planner settings\n"
+              "of %s.\n\n",
+              root.c_str(), temporary ? " (removed at exit)" : "", family.domain.c_str(),
+              shipped.c_str());
+  std::printf("| %2s | %5s | %7s | %-9s | %6s | %6s | %6s | %10s | %5s | %8s | %-12s |\n", "N",
+              "doors", "solved", "length", "median", "min", "max", "per action", "plans",
+              "attempts", "coll");
+  std::printf("|----|-------|---------|-----------|--------|--------|--------|------------|-------|"
+              "----------|--------------|\n");
+  std::vector<double> logLength, logTime;
+  std::vector<std::string> notes;
+  for (int n = minRooms; n <= maxRooms; ++n) {
+    const fs::path dir = root / ("rooms-" + std::to_string(n));
+    const std::string file = writeFamilyMember(dir, n, family);
+    if (file.empty()) {
+      std::printf("| %2d | cannot write %s\n", n, dir.c_str());
+      continue;
+    }
+    scene::MeshCache meshes;
+    const project::LoadedProject lp = project::loadProject(file, meshes);
+    if (!checkProject(file, lp)) continue;
+    std::vector<Run> runs;
+    std::vector<double> plans;
+    for (int s = 1; s <= seeds; ++s) {
+      runs.push_back(planOnce(lp, static_cast<std::uint64_t>(s)));
+      plans.push_back(static_cast<double>(runs.back().taskPlans));
+      std::fprintf(stderr, "rooms %d seed %d: %s %.3f s, %zu actions\n", n, s,
+                   tamp::toString(runs.back().status), runs.back().timings.total,
+                   runs.back().length);
+    }
+    const Summary m = summarize(runs);
+    const std::string solved = std::to_string(m.solved) + "/" + std::to_string(m.runs);
+    std::printf("| %2d | %5d | %7s | %-9s | %6s | %6s | %6s | %10s | %5s | %8s | %-12s |\n", n,
+                n - 1, solved.c_str(), lengthText(m).c_str(), num(m.totalMed).c_str(),
+                num(m.totalMin).c_str(), num(m.totalMax).c_str(), num(m.perActionMed).c_str(),
+                num(median(plans), "%.0f").c_str(), num(m.attemptsMed, "%.0f").c_str(),
+                collisionShare(m).c_str());
+    std::fflush(stdout);
+    if (m.solved > 0 && m.totalMed > 0) {
+      logLength.push_back(std::log(m.lengthMed));
+      logTime.push_back(std::log(m.totalMed));
+    }
+    if (m.solved < m.runs) notes.push_back("N = " + std::to_string(n) + ": " + m.firstFailure);
+  }
+  if (logLength.size() >= 2) {
+    // Least squares on log(time) = a + b log(length): time ~ length^b.
+    const double k = static_cast<double>(logLength.size());
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (std::size_t i = 0; i < logLength.size(); ++i) {
+      sx += logLength[i];
+      sy += logTime[i];
+      sxx += logLength[i] * logLength[i];
+      sxy += logLength[i] * logTime[i];
+    }
+    const double den = k * sxx - sx * sx;
+    if (den > 0)
+      std::printf("\nFit of median time against median plan length: time ~ length^%.2f "
+                  "(1 = linear)\n",
+                  (k * sxy - sx * sy) / den);
+  }
+  if (!notes.empty()) {
+    std::printf("\n");
+    for (const auto& n : notes) std::printf("%s\n", n.c_str());
+  }
+  if (temporary) {
+    std::error_code ec;
+    fs::remove_all(root, ec);
+  }
+}
+
+[[noreturn]] void usage(const char* argv0, int code) {
+  std::fprintf(code ? stderr : stdout,
+               "usage: %s [--seeds N] [--project NAME] [--scaling-seeds K] [--rooms A..B]\n"
+               "          [--no-projects] [--no-scaling] [--keep-family DIR] [--no-sampling]\n"
+               "          [--sample-hz HZ]\n"
+               "  --seeds N          seeds 1..N per shipped project (default 20)\n"
+               "  --project NAME     only projects/NAME\n"
+               "  --scaling-seeds K  seeds 1..K per family member (default 5)\n"
+               "  --rooms A..B       family sizes (default 2..8)\n"
+               "  --keep-family DIR  write the generated family into DIR and keep it\n"
+               "  --no-sampling      do not sample the collision-check share\n"
+               "  --sample-hz HZ     samples per CPU second (default 1000)\n",
+               argv0);
+  std::exit(code);
+}
+
+int intArg(const char* argv0, const char* text) {
+  char* end = nullptr;
+  const long v = std::strtol(text, &end, 10);
+  if (!end || *end || v < 1 || v > 100000) usage(argv0, 2);
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int seeds = 20, scalingSeeds = 5, minRooms = 2, maxRooms = 8;
+  double hz = 1000;
+  bool projects = true, scaling = true;
+  std::string only, keep;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) usage(argv[0], 2);
+      return argv[++i];
+    };
+    if (a == "--seeds") {
+      seeds = intArg(argv[0], value());
+    } else if (a == "--project") {
+      only = value();
+    } else if (a == "--scaling-seeds") {
+      scalingSeeds = intArg(argv[0], value());
+    } else if (a == "--rooms") {
+      const std::string r = value();
+      const auto dots = r.find("..");
+      if (dots == std::string::npos) {
+        minRooms = maxRooms = intArg(argv[0], r.c_str());
+      } else {
+        minRooms = intArg(argv[0], r.substr(0, dots).c_str());
+        maxRooms = intArg(argv[0], r.substr(dots + 2).c_str());
+      }
+      if (minRooms < 2 || maxRooms < minRooms) usage(argv[0], 2);
+    } else if (a == "--no-projects") {
+      projects = false;
+    } else if (a == "--no-scaling") {
+      scaling = false;
+    } else if (a == "--keep-family") {
+      keep = value();
+    } else if (a == "--no-sampling") {
+      hz = 0;
+    } else if (a == "--sample-hz") {
+      hz = intArg(argv[0], value());
+    } else if (a == "--help" || a == "-h") {
+      usage(argv[0], 0);
+    } else {
+      std::fprintf(stderr, "%s: unknown option %s\n", argv[0], a.c_str());
+      usage(argv[0], 2);
+    }
+  }
+
+  std::string command;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool quote = a.empty() || a.find_first_of(" \t'\"$\\") != std::string::npos;
+    command += (i ? " " : "") + (quote ? "'" + a + "'" : a);
+  }
+  std::printf("$ %s\n", command.c_str());
+  char date[64];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S %Z", std::localtime(&now));
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) < 0) load[0] = load[1] = load[2] = std::nan("");
+#ifdef NDEBUG
+  const char* build = "Release (NDEBUG)";
+#else
+  const char* build = "NOT a release build (assertions on): figures are not comparable";
+#endif
+  std::printf("%s; %ld cores online; load average %.2f %.2f %.2f; build %s\n", date,
+              sysconf(_SC_NPROCESSORS_ONLN), load[0], load[1], load[2], build);
+
+  sampler::start(hz);
+  std::printf("collision share: %s\n", sampler::gStatus.c_str());
+  if (projects) projectTable(seeds, only);
+  if (scaling) scalingTable(scalingSeeds, minRooms, maxRooms, keep);
+  sampler::stop();
+  return 0;
+}

@@ -1,0 +1,36 @@
+# Test variant of projects/bimanual-peanut-butter/scene.yaml: the jar is fixed to the table.
+# Two KUKA iiwa 7 arms with BarrettHands on a pedestal at a table (the
+# paper's bimanual setting): jar j0 in the middle, knife k0 and bread b0
+# on the right. Objects rest 2 mm above the table top (z 0.625).
+robots:
+  - name: dual
+    urdf: ../../../../projects/models/kuka_iiwa7/dual_iiwa7_bhand.urdf
+    base: {xyz: [0, 0, 0.5]}
+    groups:
+      left_arm: {joints: [left_iiwa_joint_1, left_iiwa_joint_2, left_iiwa_joint_3, left_iiwa_joint_4,
+                          left_iiwa_joint_5, left_iiwa_joint_6, left_iiwa_joint_7]}
+      right_arm: {joints: [right_iiwa_joint_1, right_iiwa_joint_2, right_iiwa_joint_3, right_iiwa_joint_4,
+                           right_iiwa_joint_5, right_iiwa_joint_6, right_iiwa_joint_7]}
+    end_effectors:
+      left_hand: {link: left_iiwa_link_ee, group: left_arm, tip: {xyz: [0, 0, 0.12]}}
+      right_hand: {link: right_iiwa_link_ee, group: right_arm, tip: {xyz: [0, 0, 0.12]}}
+    allowed_collisions: ../../../../projects/bimanual-peanut-butter/dual_iiwa.acm.yaml
+objects:
+  - name: pedestal
+    pose: {xyz: [0, 0, 0.245]}
+    box: [0.3, 1.1, 0.49]
+  - name: table
+    urdf: ../../../../projects/models/furniture/bullet_table/table.urdf
+    pose: {xyz: [0.95, 0, 0]}
+  - name: j0
+    movable: false   # glued to the table
+    pose: {xyz: [0.45, 0.0, 0.707]}
+    cylinder: {radius: 0.045, length: 0.16}
+  - name: k0
+    movable: true
+    pose: {xyz: [0.45, -0.25, 0.6395], rpy: [0, 0, 1.5708]}
+    box: [0.22, 0.03, 0.025]
+  - name: b0
+    movable: true
+    pose: {xyz: [0.62, -0.3, 0.637]}
+    box: [0.1, 0.1, 0.02]
