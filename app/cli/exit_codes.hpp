@@ -9,6 +9,7 @@ enum ExitCode : int {
   kUnsolvable = 10,     // proved: no plan exists
   kPlanInvalid = 11,    // `validate`: the plan is not a valid plan
   kNoPlanFound = 12,    // `plan`: no refinable plan found, and none proved impossible
+  kExecutionFailed = 13,  // `execute`: a skill failed or an action could not be refined again
   kTimeLimit = 20,      // time limit reached without a plan
   kMemoryLimit = 21,    // memory limit reached without a plan
   kCancelled = 22,      // interrupted (SIGINT/SIGTERM) without a plan

@@ -35,6 +35,7 @@ const char* kExitCodes =
     "  0   solved / plan valid / no errors\n"
     "  10  unsolvable (proved)          11  plan invalid (validate)\n"
     "  12  no plan found, not proved impossible (plan: refinement failed)\n"
+    "  13  execute: a skill failed, or an action could not be refined again\n"
     "  20  time limit, no plan          21  memory limit, no plan\n"
     "  22  cancelled, no plan\n"
     "  30  usage error                  31  input error (file, syntax, semantics,\n"
@@ -175,6 +176,24 @@ int main(int argc, char** argv) {
   planCmd->add_flag("-v,--verbose", po.verbose, "Print progress events on stderr");
   planCmd->footer(kExitCodes);
 
+  ExecuteCommandOptions eo;
+  double exNoise = 0, exFailure = 0, exTime = 0;
+  auto* executeCmd =
+      app.add_subcommand("execute",
+                         "Run a refined plan in simulation through the skills; black boxes run as "
+                         "their execution says, and the next action is refined again when one ends "
+                         "away from its nominal effect");
+  executeCmd->add_option("project", eo.project, "Project file")->required();
+  executeCmd->add_option("--plan", eo.plan, "plan.json written by `tasp plan --out`")->required();
+  auto* noiseOpt = executeCmd->add_option(
+      "--noise", exNoise, "Standard deviation (m, rad) of the built-in black boxes' end states");
+  auto* failOpt = executeCmd->add_option("--failure-rate", exFailure,
+                                         "Probability that a built-in black box fails");
+  auto* exTimeOpt = executeCmd->add_option("--time-limit", exTime, "Seconds (0: none)");
+  executeCmd->add_option("--seed", eo.seed, "Random seed of the simulation")->capture_default_str();
+  executeCmd->add_flag("-v,--verbose", eo.verbose, "Print progress events on stderr");
+  executeCmd->footer(kExitCodes);
+
   std::string projectCheckPath;
   auto* projectCmd = app.add_subcommand("project", "Project files");
   projectCmd->require_subcommand(1);
@@ -209,6 +228,12 @@ int main(int argc, char** argv) {
       return runPlan(po, stop.token());
     }
     if (*projectCheck) return runProjectCheck(projectCheckPath);
+    if (*executeCmd) {
+      if (*noiseOpt) eo.noise = exNoise;
+      if (*failOpt) eo.failureRate = exFailure;
+      if (*exTimeOpt) eo.timeLimit = exTime;
+      return runExecute(eo, stop.token());
+    }
     if (*motionCmd) {
       if (mo.goal.empty() == mo.pose.empty()) {
         std::cerr << "tasp: error: give exactly one of --goal and --pose\n";

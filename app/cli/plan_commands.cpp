@@ -1,8 +1,10 @@
 #include "plan_commands.hpp"
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 #include "exit_codes.hpp"
 #include "files.hpp"
@@ -108,6 +110,52 @@ int runPlan(const PlanCommandOptions& o, const StopToken& stop) {
               << " trajectories, " << c.statesChecked << " states at " << r.plan->resolution
               << ")\n";
   }
+  return kSuccess;
+}
+
+int runExecute(const ExecuteCommandOptions& o, const StopToken& stop) {
+  scene::MeshCache meshes;
+  const project::LoadedProject lp = project::loadProject(o.project, meshes);
+  if (!lp.diagnostics.empty()) std::cerr << lp.diagnostics.formatAll();
+  if (!lp.ok()) return kInputError;
+  std::ifstream in(o.plan, std::ios::binary);
+  if (!in) {
+    std::cerr << "tasp execute: error: cannot read " << o.plan << "\n";
+    return kInputError;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string error;
+  const auto plan = tamp::readRefinedPlan(text.str(), lp, error);
+  if (!plan) {
+    std::cerr << o.plan << ": error: " << error << "\n";
+    return kInputError;
+  }
+  tamp::ExecuteOptions eo;
+  eo.noise = o.noise;
+  eo.failureRate = o.failureRate;
+  eo.seed = o.seed;
+  eo.budget = o.timeLimit && *o.timeLimit > 0 ? Budget::seconds(*o.timeLimit, stop)
+                                              : Budget().withToken(stop);
+  if (o.verbose)
+    eo.progress = [](const ProgressEvent& e) {
+      std::cerr << "[" << e.kind << "] " << e.message << "\n";
+    };
+  const tamp::ExecuteResult r = tamp::execute(lp, *plan, eo);
+  for (const auto& a : r.actions) {
+    std::cout << a.action << " ; " << (a.skill.empty() ? "symbolic" : a.skill) << ": " << a.outcome;
+    if (a.deviation > 0) std::cout << ", deviation " << a.deviation;
+    if (!a.message.empty()) std::cout << " (" << a.message << ")";
+    std::cout << "\n";
+  }
+  if (!r.success) {
+    std::cerr << "tasp execute: failed: " << r.reason << "\n";
+    if (stop.stopRequested()) return kCancelled;
+    return kExecutionFailed;
+  }
+  std::cerr
+      << "tasp execute: done, " << r.actions.size() << " actions, " << r.refinedAgain
+      << " replanned (head or whole action) after a skill ended away from its nominal effect\n";
   return kSuccess;
 }
 

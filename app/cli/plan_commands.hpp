@@ -18,6 +18,15 @@ struct PlanCommandOptions {
   bool verbose = false;  // progress events on stderr
 };
 int runPlan(const PlanCommandOptions& o, const StopToken& stop);
+
+struct ExecuteCommandOptions {
+  std::string project;
+  std::string plan;  // plan.json written by `tasp plan --out`
+  std::optional<double> noise, failureRate, timeLimit;
+  std::uint64_t seed = 1;
+  bool verbose = false;
+};
+int runExecute(const ExecuteCommandOptions& o, const StopToken& stop);
 int runProjectCheck(const std::string& project);
 
 }  // namespace tasp::cli

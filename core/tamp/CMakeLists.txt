@@ -4,6 +4,6 @@ find_package(nlohmann_json 3 REQUIRED)
 # planner.cpp: the TASP loop; check.cpp: the independent checker;
 # json.cpp: the result schemas (docs/plan-format.md).
 tasp_core_module(NAME tamp
-  SOURCES src/abstract_state.cpp src/planner.cpp src/check.cpp src/json.cpp
+  SOURCES src/abstract_state.cpp src/planner.cpp src/check.cpp src/json.cpp src/execute.cpp
   DEPENDS common pddl validate symbolic grounding scene collision motion skills project
   PRIVATE_LIBS nlohmann_json::nlohmann_json)

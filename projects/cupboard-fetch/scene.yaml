@@ -6,7 +6,7 @@
 robots:
   - name: panda
     urdf: ../models/franka_panda/panda.urdf
-    base: {xyz: [0, 0, 0]}
+    base: {xyz: [0, 0, 0.35]}
     # The "ready" pose, fingers open (8 cm between them).
     initial: {panda_joint1: 0, panda_joint2: -0.785, panda_joint3: 0, panda_joint4: -2.356,
               panda_joint5: 0, panda_joint6: 1.571, panda_joint7: 0.785, panda_finger_joint1: 0.04}
@@ -21,13 +21,17 @@ articulated:
   # at z = 0). Shelves: the middle compartment is z in [0.284, 0.531].
   - name: c1
     urdf: ../models/furniture/drake_cupboard/cupboard.urdf
-    base: {xyz: [0.85, -0.1, 0.4075], rpy: [0, 0, 3.14159265]}
+    base: {xyz: [0.5922, -0.6098, 0.4075], rpy: [0, 0, 2.3416]}
     joints: {left_door_hinge: 0, right_door_hinge: 0}
 objects:
+  # The robot's pedestal, its top 1 cm below the base plate.
+  - name: pedestal
+    pose: {xyz: [0, 0, 0.17]}
+    box: [0.25, 0.25, 0.34]
   # 2 mm above the middle shelf, in the right half.
   - name: mug
     movable: true
-    pose: {xyz: [0.8, -0.24, 0.33635]}
+    pose: {xyz: [0.4569, -0.6714, 0.33635], rpy: [0, 0, -0.8000]}
     box: [0.05, 0.05, 0.1]
   # A side table to the robot's left, top at z = 0.3.
   - name: table

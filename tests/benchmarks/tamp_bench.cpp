@@ -17,8 +17,9 @@
 // --sample-hz per second) records, while tamp::plan runs, whether any frame
 // of the interrupted call stack lies in a function of namespace
 // tasp::collision (CollisionWorld and its internals; FCL is only reached from
-// there). Function extents come from this executable's ELF symbol table. If
-// the table is missing, the share is printed as "not measured".
+// there). Samples inside CollisionWorld's constructor (building the world,
+// before Timings.total starts) are left out. Function extents come from this
+// executable's ELF symbol table; without it the share is "not measured".
 #include <elf.h>
 #include <execinfo.h>
 #include <fcntl.h>
@@ -63,15 +64,20 @@ namespace sampler {
 
 struct Range {
   std::uintptr_t lo = 0, hi = 0;  // [lo, hi) at run time
+  bool setup = false;             // a CollisionWorld constructor
 };
 std::vector<Range> gRanges;  // sorted, read-only once the timer runs
 std::atomic<bool> gActive{false};
-std::atomic<std::uint64_t> gTotal{0}, gCollision{0};
+// Samples while tamp::plan runs; of those, inside CollisionWorld's
+// constructor (building the world: not checking), and inside tasp::collision
+// otherwise.
+std::atomic<std::uint64_t> gTotal{0}, gSetup{0}, gCollision{0};
 bool gEnabled = false;
 std::string gStatus = "not measured";
 
-bool inCollision(std::uintptr_t pc) {
-  // Binary search over sorted, non-overlapping ranges (async-signal-safe).
+// The range holding pc, or null: binary search over sorted, non-overlapping
+// ranges (async-signal-safe).
+const Range* find(std::uintptr_t pc) {
   std::size_t lo = 0, hi = gRanges.size();
   while (lo < hi) {
     const std::size_t mid = (lo + hi) / 2;
@@ -80,30 +86,36 @@ bool inCollision(std::uintptr_t pc) {
     else if (pc >= gRanges[mid].hi)
       lo = mid + 1;
     else
-      return true;
+      return &gRanges[mid];
   }
-  return false;
+  return nullptr;
 }
 
 void onSample(int, siginfo_t*, void* context) {
   if (!gActive.load(std::memory_order_relaxed)) return;
   const int savedErrno = errno;
-  bool hit = false;
+  bool hit = false, setup = false;
+  auto note = [&](std::uintptr_t pc) {
+    if (const Range* r = find(pc)) {
+      hit = true;
+      setup = setup || r->setup;
+    }
+  };
   const auto* uc = static_cast<const ucontext_t*>(context);
 #if defined(__x86_64__)
-  hit = inCollision(static_cast<std::uintptr_t>(uc->uc_mcontext.gregs[REG_RIP]));
+  note(static_cast<std::uintptr_t>(uc->uc_mcontext.gregs[REG_RIP]));
 #else
   (void)uc;
 #endif
-  if (!hit) {
-    void* frames[96];
-    const int n = backtrace(frames, 96);
-    // Return addresses point after the call: look one byte back.
-    for (int i = 0; i < n && !hit; ++i)
-      hit = inCollision(reinterpret_cast<std::uintptr_t>(frames[i]) - 1);
-  }
+  void* frames[128];
+  const int n = backtrace(frames, 128);
+  // Return addresses point after the call: look one byte back.
+  for (int i = 0; i < n && !setup; ++i) note(reinterpret_cast<std::uintptr_t>(frames[i]) - 1);
   gTotal.fetch_add(1, std::memory_order_relaxed);
-  if (hit) gCollision.fetch_add(1, std::memory_order_relaxed);
+  if (setup)
+    gSetup.fetch_add(1, std::memory_order_relaxed);
+  else if (hit)
+    gCollision.fetch_add(1, std::memory_order_relaxed);
   errno = savedErrno;
 }
 
@@ -159,7 +171,8 @@ bool loadRanges() {
           // (and their .cold parts), by their mangled prefix.
           if (startsWith(name, "_ZN4tasp9collision") || startsWith(name, "_ZNK4tasp9collision") ||
               startsWith(name, "_ZZN4tasp9collision") || startsWith(name, "_ZZNK4tasp9collision"))
-            gRanges.push_back({bias + s.st_value, bias + s.st_value + s.st_size});
+            gRanges.push_back({bias + s.st_value, bias + s.st_value + s.st_size,
+                               startsWith(name, "_ZN4tasp9collision14CollisionWorldC")});
         }
       }
     }
@@ -170,10 +183,12 @@ bool loadRanges() {
   // Merge overlaps (aliases of one function).
   std::vector<Range> merged;
   for (const Range& r : gRanges) {
-    if (!merged.empty() && r.lo < merged.back().hi)
+    if (!merged.empty() && r.lo < merged.back().hi) {
       merged.back().hi = std::max(merged.back().hi, r.hi);
-    else
+      merged.back().setup = merged.back().setup || r.setup;
+    } else {
       merged.push_back(r);
+    }
   }
   gRanges = std::move(merged);
   return !gRanges.empty();
@@ -190,7 +205,7 @@ void start(double hz) {
   }
   // Sanity check: a known function of tasp::collision must be in a range.
   const auto probe = reinterpret_cast<std::uintptr_t>(&collision::computeAllowedCollisions);
-  if (!inCollision(probe)) {
+  if (!find(probe)) {
     gStatus = "not measured (symbol table does not match the loaded code)";
     gRanges.clear();
     return;
@@ -268,13 +283,14 @@ struct Run {
   tamp::Timings timings;
   double wall = 0;  // the whole tamp::plan call (collision world set-up included)
   std::size_t length = 0, taskPlans = 0, attempts = 0, explanationAttempts = 0;
-  std::uint64_t samples = 0, collisionSamples = 0;
+  std::uint64_t samples = 0, setupSamples = 0, collisionSamples = 0;
 };
 
 Run planOnce(const project::LoadedProject& lp, std::uint64_t seed) {
   tamp::PlanOptions po;
   po.seed = seed;
-  const std::uint64_t t0 = sampler::gTotal.load(), c0 = sampler::gCollision.load();
+  const std::uint64_t t0 = sampler::gTotal.load(), s0 = sampler::gSetup.load(),
+                      c0 = sampler::gCollision.load();
   const auto w0 = Clock::now();
   sampler::gActive = true;
   tamp::PlanResult r = tamp::plan(lp, po);
@@ -282,6 +298,7 @@ Run planOnce(const project::LoadedProject& lp, std::uint64_t seed) {
   Run run;
   run.wall = secondsSince(w0);
   run.samples = sampler::gTotal.load() - t0;
+  run.setupSamples = sampler::gSetup.load() - s0;
   run.collisionSamples = sampler::gCollision.load() - c0;
   run.status = r.status;
   run.reason = r.reason;
@@ -299,7 +316,7 @@ struct Summary {
   double taskMed = 0, refineMed = 0, explainMed = 0, setupMed = 0;
   double lengthMed = 0, lengthMin = 0, lengthMax = 0, attemptsMed = 0, explAttemptsMed = 0;
   double perActionMed = 0;
-  std::uint64_t samples = 0, collisionSamples = 0;
+  std::uint64_t samples = 0, collisionSamples = 0;  // setup samples left out
   std::string firstFailure;
 };
 
@@ -315,12 +332,13 @@ Summary summarize(const std::vector<Run>& runs) {
     setup.push_back(r.wall - r.timings.total);
     attempts.push_back(static_cast<double>(r.attempts));
     expl.push_back(static_cast<double>(r.explanationAttempts));
-    s.samples += r.samples;
+    s.samples += r.samples - r.setupSamples;
     s.collisionSamples += r.collisionSamples;
     if (r.status == tamp::PlanStatus::Solved) {
       ++s.solved;
       length.push_back(static_cast<double>(r.length));
-      perAction.push_back(r.timings.total / static_cast<double>(std::max<std::size_t>(1, r.length)));
+      perAction.push_back(r.timings.total /
+                          static_cast<double>(std::max<std::size_t>(1, r.length)));
     } else if (s.firstFailure.empty()) {
       s.firstFailure = std::string(tamp::toString(r.status)) + ": " + r.reason;
     }
@@ -399,18 +417,18 @@ void projectTable(int seeds, const std::string& only) {
   std::printf(
       "Times in seconds (tamp::Timings, all runs); length over solved runs; attempts = refinement\n"
       "attempts in the log (explanation re-runs in parentheses); setup = tamp::plan wall time\n"
-      "outside Timings.total (collision world); coll = share of sampled CPU time inside\n"
-      "tasp::collision (number of samples).\n\n");
-  std::printf("| %-24s | %7s | %6s | %6s | %6s | %6s | %6s | %6s | %7s | %6s | %6s | %9s | %-12s |\n",
-              "project", "solved", "median", "min", "max", "IQR", "task", "refine", "explain",
-              "setup", "length", "attempts", "coll");
+      "outside Timings.total (building the collision world); coll = share of sampled CPU\n"
+      "time of tamp::plan spent inside tasp::collision, world building left out (samples).\n\n");
+  std::printf(
+      "| %-24s | %7s | %6s | %6s | %6s | %6s | %6s | %6s | %7s | %6s | %6s | %9s | %-12s |\n",
+      "project", "solved", "median", "min", "max", "IQR", "task", "refine", "explain", "setup",
+      "length", "attempts", "coll");
   std::printf("|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(26, '-').c_str(),
-              std::string(9, '-').c_str(), std::string(8, '-').c_str(),
-              std::string(8, '-').c_str(), std::string(8, '-').c_str(),
-              std::string(8, '-').c_str(), std::string(8, '-').c_str(),
-              std::string(8, '-').c_str(), std::string(9, '-').c_str(),
-              std::string(8, '-').c_str(), std::string(8, '-').c_str(),
-              std::string(11, '-').c_str(), std::string(14, '-').c_str());
+              std::string(9, '-').c_str(), std::string(8, '-').c_str(), std::string(8, '-').c_str(),
+              std::string(8, '-').c_str(), std::string(8, '-').c_str(), std::string(8, '-').c_str(),
+              std::string(8, '-').c_str(), std::string(9, '-').c_str(), std::string(8, '-').c_str(),
+              std::string(8, '-').c_str(), std::string(11, '-').c_str(),
+              std::string(14, '-').c_str());
   std::vector<std::string> notes;
   for (const fs::path& file : files) {
     const std::string name = file.parent_path().filename().string();
@@ -430,7 +448,8 @@ void projectTable(int seeds, const std::string& only) {
     }
     const Summary m = summarize(runs);
     const std::string solved = std::to_string(m.solved) + "/" + std::to_string(m.runs);
-    const std::string att = num(m.attemptsMed, "%.0f") + " (" + num(m.explAttemptsMed, "%.0f") + ")";
+    const std::string att =
+        num(m.attemptsMed, "%.0f") + " (" + num(m.explAttemptsMed, "%.0f") + ")";
     std::printf(
         "| %-24s | %7s | %6s | %6s | %6s | %6s | %6s | %6s | %7s | %6s | %6s | %9s | %-12s |\n",
         name.c_str(), solved.c_str(), num(m.totalMed).c_str(), num(m.totalMin).c_str(),
@@ -498,8 +517,10 @@ std::string sceneText(int rooms, const std::string& models, const std::string& a
       << "  - {name: wall_n" << k << ", pose: {xyz: [" << x
       << ", 2.3, 1.05]}, box: [0.1, 3.4, 2.1]}\n";
   }
-  s << "  - {name: wall_west, pose: {xyz: [" << xWest - 0.05 << ", 0, 1.05]}, box: [0.1, 8.2, 2.1]}\n"
-    << "  - {name: wall_east, pose: {xyz: [" << xEast + 0.05 << ", 0, 1.05]}, box: [0.1, 8.2, 2.1]}\n"
+  s << "  - {name: wall_west, pose: {xyz: [" << xWest - 0.05
+    << ", 0, 1.05]}, box: [0.1, 8.2, 2.1]}\n"
+    << "  - {name: wall_east, pose: {xyz: [" << xEast + 0.05
+    << ", 0, 1.05]}, box: [0.1, 8.2, 2.1]}\n"
     << "  - {name: wall_south, pose: {xyz: [" << (xWest + xEast) / 2 << ", -4.05, 1.05]}, box: ["
     << xEast - xWest << ", 0.1, 2.1]}\n"
     << "  - {name: wall_north, pose: {xyz: [" << (xWest + xEast) / 2 << ", 4.05, 1.05]}, box: ["
@@ -539,8 +560,8 @@ std::string problemText(int rooms) {
     s << "\n         (in-room d" << k << " r" << k << ") (in-room d" << k << " r" << k + 1 << ")";
   s << "\n         (in-room f1 " << last << ") (in-room b1 " << last << ")";
   for (int k = 1; k < rooms; ++k)
-    s << "\n         (connects d" << k << " r" << k << " r" << k + 1 << ") (connects d" << k
-      << " r" << k + 1 << " r" << k << ")";
+    s << "\n         (connects d" << k << " r" << k << " r" << k + 1 << ") (connects d" << k << " r"
+      << k + 1 << " r" << k << ")";
   for (int k = 1; k < rooms; ++k)
     s << "\n         (opens-from d" << k << " r" << k << ") (closes-from d" << k << " r" << k + 1
       << ")";
@@ -566,10 +587,11 @@ std::string writeFamilyMember(const fs::path& dir, int rooms, const Family& fami
   }
   if (!writeFile(dir / "scene.yaml", sceneText(rooms, models, acm)) ||
       !writeFile(dir / "problem.pddl", problemText(rooms)) ||
-      !writeFile(dir / "project.yaml",
-                 "# Spot erase-board family, " + std::to_string(rooms) +
-                     " rooms (generated by tamp_bench from the shipped spot-erase-board project)\n" +
-                     project::writeProject(p)))
+      !writeFile(
+          dir / "project.yaml",
+          "# Spot erase-board family, " + std::to_string(rooms) +
+              " rooms (generated by tamp_bench from the shipped spot-erase-board project)\n" +
+              project::writeProject(p)))
     return "";
   return p.path;
 }
@@ -598,15 +620,16 @@ void scalingTable(int seeds, int minRooms, int maxRooms, const std::string& keep
   } else {
     root = keepDir;
   }
-  std::printf("Generated into %s%s; domain %s (unchanged); skills, objects and planner settings\n"
-              "of %s.\n\n",
-              root.c_str(), temporary ? " (removed at exit)" : "", family.domain.c_str(),
-              shipped.c_str());
+  std::printf(
+      "Generated into %s%s; domain %s (unchanged); skills, objects and planner settings\n"
+      "of %s.\n\n",
+      root.c_str(), temporary ? " (removed at exit)" : "", family.domain.c_str(), shipped.c_str());
   std::printf("| %2s | %5s | %7s | %-9s | %6s | %6s | %6s | %10s | %5s | %8s | %-12s |\n", "N",
               "doors", "solved", "length", "median", "min", "max", "per action", "plans",
               "attempts", "coll");
-  std::printf("|----|-------|---------|-----------|--------|--------|--------|------------|-------|"
-              "----------|--------------|\n");
+  std::printf(
+      "|----|-------|---------|-----------|--------|--------|--------|------------|-------|"
+      "----------|--------------|\n");
   std::vector<double> logLength, logTime;
   std::vector<std::string> notes;
   for (int n = minRooms; n <= maxRooms; ++n) {
@@ -654,9 +677,10 @@ void scalingTable(int seeds, int minRooms, int maxRooms, const std::string& keep
     }
     const double den = k * sxx - sx * sx;
     if (den > 0)
-      std::printf("\nFit of median time against median plan length: time ~ length^%.2f "
-                  "(1 = linear)\n",
-                  (k * sxy - sx * sy) / den);
+      std::printf(
+          "\nFit of median time against median plan length: time ~ length^%.2f "
+          "(1 = linear)\n",
+          (k * sxy - sx * sy) / den);
   }
   if (!notes.empty()) {
     std::printf("\n");

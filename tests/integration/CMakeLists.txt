@@ -31,5 +31,7 @@ target_link_libraries(tamp_test PRIVATE tasp_build_flags tasp::tamp tasp::projec
                       GTest::gtest_main)
 target_compile_definitions(tamp_test PRIVATE TASP_PROJECTS="${CMAKE_SOURCE_DIR}/projects"
                                              TASP_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
-                                             TASP_SANITIZED=$<BOOL:${TASP_SANITIZE}>)
+                                             TASP_SANITIZED=$<BOOL:${TASP_SANITIZE}>
+                                             TASP_EXAMPLE_SKILL="$<TARGET_FILE:tasp-example-skill>")
+add_dependencies(tamp_test tasp-example-skill)
 gtest_discover_tests(tamp_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -204,3 +204,68 @@ TEST(GeometryCli, MotionBadRequestsAreClearErrors) {
   EXPECT_EQ(set.code, 31);
   EXPECT_NE(set.err.find("outside the limits [0, 2.8]"), std::string::npos) << set.err;
 }
+
+// ------------------------------------------------------------- tasp plan
+
+TEST(PlanCli, SpotPlansPrintsTheIpcPlanAndWritesTheDocuments) {
+  const fs::path out = fs::temp_directory_path() / ("tasp-plan-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const CliRun r =
+      run("plan " + (fs::path(TASP_PROJECTS) / "spot-erase-board" / "project.yaml").string() +
+          " --seed 2 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  int lines = 0;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] == '(') ++lines;
+  EXPECT_EQ(lines, 14);
+  EXPECT_NE(r.out.find("; cost = 14"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("learned: (blocks d1 b1)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("independent check passed"), std::string::npos) << r.err;
+  const auto plan = nlohmann::json::parse(slurp(out / "plan.json"));
+  EXPECT_EQ(plan["schema"], "tasp.refined-plan/1");
+  EXPECT_EQ(plan["actions"].size(), 14u);
+  const auto log = nlohmann::json::parse(slurp(out / "log.json"));
+  EXPECT_EQ(log["schema"], "tasp.refinement-log/1");
+  EXPECT_EQ(log["learned"][0]["fact"], "(blocks d1 b1)");
+
+  // The plan runs in simulation, with noise on the black boxes.
+  const CliRun ex =
+      run("execute " + (fs::path(TASP_PROJECTS) / "spot-erase-board" / "project.yaml").string() +
+          " --plan " + (out / "plan.json").string() + " --noise 0.02");
+  EXPECT_EQ(ex.code, 0) << ex.err;
+  EXPECT_NE(ex.out.find("(erase b1 e1) ; Erase:"), std::string::npos) << ex.out;
+  const CliRun failing =
+      run("execute " + (fs::path(TASP_PROJECTS) / "spot-erase-board" / "project.yaml").string() +
+          " --plan " + (out / "plan.json").string() + " --failure-rate 1");
+  EXPECT_EQ(failing.code, 13) << failing.err;
+  EXPECT_NE(failing.err.find("(open-door d1 r1)"), std::string::npos) << failing.err;
+  fs::remove_all(out);
+}
+
+TEST(PlanCli, WithoutFailureReasoningExitsTwelveWithTheReason) {
+  const CliRun r =
+      run("plan " + (fs::path(TASP_PROJECTS) / "spot-erase-board" / "project.yaml").string() +
+          " --no-failure-reasoning");
+  EXPECT_EQ(r.code, 12) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("d1/panel"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("failure reasoning is off"), std::string::npos) << r.err;
+}
+
+TEST(PlanCli, BadProjectsGetLocatedDiagnostics) {
+  const std::string bad = (kData / "projects" / "bad" / "wrong-arity.yaml").string();
+  for (const std::string cmd : {"project check ", "plan "}) {
+    const CliRun r = run(cmd + bad);
+    EXPECT_EQ(r.code, 31) << cmd << r.err;
+    EXPECT_NE(r.err.find(bad + ":17:5: error: skill `GoTo` binds action `goto` with 4 parameters "
+                               "but the envelope expects 5"),
+              std::string::npos)
+        << r.err;
+  }
+  const CliRun missing = run("plan " + (kData / "projects" / "nope.yaml").string());
+  EXPECT_EQ(missing.code, 31);
+  EXPECT_NE(missing.err.find("nope.yaml"), std::string::npos) << missing.err;
+  const CliRun noPlan = run("execute " + bad + " --plan /nonexistent.json");
+  EXPECT_EQ(noPlan.code, 31);
+}

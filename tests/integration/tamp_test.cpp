@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -226,6 +228,135 @@ TEST(ShippedProjects, RoundTripThroughTheWriter) {
     ASSERT_TRUE(again.project);
     EXPECT_EQ(tasp::project::writeProject(*again.project), once);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// ------------------------------------------------------------ execution
+
+const tasp::tamp::RefinedPlan& spotPlan() {
+  static const auto plan = [] {
+    auto r = planSpot(1);
+    EXPECT_TRUE(r.plan) << r.reason;
+    return *r.plan;
+  }();
+  return plan;
+}
+
+TEST(Execute, NominalBlackBoxesPlayThePlanAsPlanned) {
+  const auto r = tasp::tamp::execute(spot(), spotPlan(), {});
+  ASSERT_TRUE(r.success) << r.reason;
+  ASSERT_EQ(r.actions.size(), 14u);
+  for (const auto& a : r.actions) EXPECT_EQ(a.outcome, "as planned") << a.action;
+  EXPECT_EQ(r.refinedAgain, 0);
+}
+
+TEST(Execute, NoisyBlackBoxesGetTheNextHeadReplanned) {
+  tasp::tamp::ExecuteOptions o;
+  o.noise = 0.03;
+  o.seed = 1;
+  const auto r = tasp::tamp::execute(spot(), spotPlan(), o);
+  ASSERT_TRUE(r.success) << r.reason;
+  EXPECT_GT(r.refinedAgain, 0);
+  // OpenDoor (a black box) ends away from its nominal effect; the GoTo after
+  // it is not played as planned.
+  ASSERT_GE(r.actions.size(), 5u);
+  EXPECT_EQ(r.actions[3].skill, "OpenDoor");
+  EXPECT_GT(r.actions[3].deviation, 0);
+  EXPECT_NE(r.actions[4].outcome, "as planned");
+}
+
+TEST(Execute, AFailingBlackBoxStopsTheRunWithItsReason) {
+  tasp::tamp::ExecuteOptions o;
+  o.failureRate = 1.0;
+  const auto r = tasp::tamp::execute(spot(), spotPlan(), o);
+  EXPECT_FALSE(r.success);
+  ASSERT_FALSE(r.actions.empty());
+  EXPECT_EQ(r.actions.back().action, "(open-door d1 r1)");
+  EXPECT_EQ(r.actions.back().outcome, "failed");
+  EXPECT_NE(r.reason.find("failed"), std::string::npos) << r.reason;
+}
+
+// The Spot project with Erase run as an external program.
+tasp::project::LoadedProject spotWithExternalErase(const std::string& program) {
+  const fs::path file = kProjects / "spot-erase-board" / "project.yaml";
+  std::string text;
+  {
+    std::ifstream in(file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  const std::string erase = "    # Force-controlled wiping";
+  const auto at = text.find(erase);
+  EXPECT_NE(at, std::string::npos);
+  const auto exec = text.find("    execution: {builtin: true, noise: 0.0, failure_rate: 0.0}", at);
+  EXPECT_NE(exec, std::string::npos);
+  text.replace(exec,
+               std::string("    execution: {builtin: true, noise: 0.0, failure_rate: 0.0}").size(),
+               "    execution: {program: " + program + ", timeout: 5}");
+  static tasp::scene::MeshCache meshes;
+  auto lp = tasp::project::loadProjectFromString(text, file.string(), meshes);
+  EXPECT_TRUE(lp.ok()) << lp.diagnostics.formatAll();
+  return lp;
+}
+
+TEST(Execute, ExternalSkillOverTheProtocol) {
+  const auto lp = spotWithExternalErase(TASP_EXAMPLE_SKILL);
+  const auto r = tasp::tamp::execute(lp, spotPlan(), {});
+  ASSERT_TRUE(r.success) << r.reason;
+  EXPECT_NE(r.actions.back().message.find("external skill"), std::string::npos)
+      << r.actions.back().message;
+}
+
+TEST(Execute, CrashingExternalSkillIsAnOutcomeNotACrash) {
+  const auto lp = spotWithExternalErase((kData / "skills" / "crash.sh").string());
+  const auto r = tasp::tamp::execute(lp, spotPlan(), {});
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.actions.back().action, "(erase b1 e1)");
+  EXPECT_NE(r.reason.find("crashed"), std::string::npos) << r.reason;
+}
+
+TEST(Execute, HangingExternalSkillTimesOut) {
+  const auto lp = spotWithExternalErase((kData / "skills" / "hang.sh").string());
+  const auto r = tasp::tamp::execute(lp, spotPlan(), {});
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.reason.find("timed-out"), std::string::npos) << r.reason;
+}
+
+// ------------------------------------------------------- plan documents
+
+TEST(PlanDocument, ReadBackGivesTheSamePlanAndPassesTheChecker) {
+  const std::string json = tasp::tamp::refinedPlanJson(spotPlan());
+  std::string error;
+  const auto back = tasp::tamp::readRefinedPlan(json, spot(), error);
+  ASSERT_TRUE(back) << error;
+  EXPECT_EQ(tasp::tamp::refinedPlanJson(*back), json);
+  EXPECT_TRUE(tasp::tamp::checkRefinedPlan(spot(), *back, 0.02).valid);
+}
+
+TEST(PlanDocument, BadDocumentsAreRefusedWithWhere) {
+  std::string error;
+  EXPECT_FALSE(tasp::tamp::readRefinedPlan("{ nope", spot(), error));
+  EXPECT_NE(error.find("not a JSON document"), std::string::npos) << error;
+  std::string json = tasp::tamp::refinedPlanJson(spotPlan());
+  const auto at = json.find("\"arm_sh0\"");
+  ASSERT_NE(at, std::string::npos);
+  json.replace(at, 9, "\"arm_xx0\"");
+  EXPECT_FALSE(tasp::tamp::readRefinedPlan(json, spot(), error));
+  EXPECT_NE(error.find("no variable 'arm_xx0'"), std::string::npos) << error;
+  EXPECT_NE(error.find("action "), std::string::npos) << error;
+}
+
+// A tampered plan fails the independent checker.
+TEST(PlanDocument, CheckerCatchesATrajectoryThroughAWall) {
+  tasp::tamp::RefinedPlan bad = spotPlan();
+  // The first GoTo's path, moved 3 m west: through the west wall.
+  for (auto& w : bad.actions[0].segments[0].trajectory.waypoints) w[0] -= 3.0;
+  const auto check = tasp::tamp::checkRefinedPlan(spot(), bad, 0.02);
+  EXPECT_FALSE(check.valid);
 }
 
 }  // namespace

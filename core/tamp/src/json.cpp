@@ -1,4 +1,6 @@
 // JSON forms of the results (docs/plan-format.md).
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "tasp/tamp/tamp.hpp"
@@ -136,6 +138,121 @@ std::string refinementLogJson(const RefinementLog& log) {
                   {"because", l.because}});
   j["learned"] = le;
   return j.dump(1) + "\n";
+}
+
+}  // namespace tasp::tamp
+
+namespace tasp::tamp {
+
+std::optional<RefinedPlan> readRefinedPlan(const std::string& text,
+                                           const project::LoadedProject& project,
+                                           std::string& error) {
+  using nlohmann::json;
+  const json j = json::parse(text, nullptr, false);
+  if (j.is_discarded()) {
+    error = "not a JSON document";
+    return std::nullopt;
+  }
+  if (!project.ok()) {
+    error = "the project has errors";
+    return std::nullopt;
+  }
+  const scene::Scene& sc = *project.scene;
+  std::string where = "the plan";
+  auto fail = [&](const std::string& what) {
+    error = where + ": " + what;
+    return std::nullopt;
+  };
+  try {
+    if (!j.is_object() || j.value("schema", "") != "tasp.refined-plan/1")
+      return fail("schema is not tasp.refined-plan/1");
+    RefinedPlan plan;
+    plan.scene = project.scene;
+    const auto robot = sc.findRobot(j.at("robot").get<std::string>());
+    if (!robot) return fail("robot '" + j.at("robot").get<std::string>() + "' is not in the scene");
+    plan.robot = *robot;
+    plan.seed = j.value("seed", std::uint64_t{0});
+    plan.resolution = j.value("resolution", 0.02);
+    plan.duration = j.value("duration", 0.0);
+    plan.learnedFacts = j.value("learned_facts", std::vector<std::string>{});
+    std::size_t index = 0;
+    for (const json& ja : j.at("actions")) {
+      where = "action " + std::to_string(++index);
+      RefinedAction a;
+      a.action = ja.at("action").get<std::string>();
+      a.args = ja.at("args").get<std::vector<std::string>>();
+      a.skill = ja.value("skill", "");
+      if (const auto* spec = project.project->findSkillForAction(a.action)) {
+        if (spec->name != a.skill)
+          return fail("skill '" + a.skill + "' is not the project's skill for " + a.action);
+        a.kind = spec->kind;
+      } else if (!a.skill.empty()) {
+        return fail("the project has no skill for action '" + a.action + "'");
+      }
+      a.sample = ja.value("sample", 0);
+      a.start = ja.value("start", 0.0);
+      a.end = ja.value("end", 0.0);
+      a.stateBefore = ja.value("state_before", std::vector<std::string>{});
+      a.stateAfter = ja.value("state_after", std::vector<std::string>{});
+      a.worldChanges = ja.value("world_changes", std::vector<std::string>{});
+      std::size_t si = 0;
+      for (const json& js : ja.at("segments")) {
+        where = "action " + std::to_string(index) + ", segment " + std::to_string(++si);
+        skills::Segment s;
+        const std::string kind = js.at("kind").get<std::string>();
+        s.kind = kind == "head"   ? skills::SegmentKind::Head
+                 : kind == "tail" ? skills::SegmentKind::Tail
+                                  : skills::SegmentKind::Skill;
+        const auto r = sc.findRobot(js.at("robot").get<std::string>());
+        if (!r) return fail("unknown robot");
+        s.robot = *r;
+        s.base = js.value("base", false);
+        s.group = js.value("group", "");
+        s.note = js.value("note", "");
+        s.trajectory.variableNames = js.at("variables").get<std::vector<std::string>>();
+        s.trajectory.times = js.at("times").get<std::vector<double>>();
+        s.trajectory.waypoints = js.at("waypoints").get<std::vector<std::vector<double>>>();
+        const auto& model = *sc.robots[static_cast<std::size_t>(s.robot)].model;
+        if (!s.base)
+          for (const std::string& v : s.trajectory.variableNames) {
+            auto vi = model.findVariable(v);
+            if (!vi) return fail("robot has no variable '" + v + "'");
+            s.variables.push_back(*vi);
+          }
+        for (const auto& w : s.trajectory.waypoints) {
+          const std::size_t want = s.base ? 3 : s.variables.size();
+          if (w.size() != want && !(w.empty() && want == 0))
+            return fail("a waypoint has the wrong size");
+          for (double x : w)
+            if (!std::isfinite(x)) return fail("a waypoint is not finite");
+        }
+        for (const std::string& o : js.value("ignored_objects", std::vector<std::string>{})) {
+          auto oi = sc.findObject(o);
+          if (!oi) return fail("unknown object '" + o + "'");
+          s.query.ignoredObjects.push_back(*oi);
+        }
+        for (const std::string& o : js.value("ignored_robots", std::vector<std::string>{})) {
+          auto ri = sc.findRobot(o);
+          if (!ri) return fail("unknown robot '" + o + "'");
+          s.query.ignoredRobots.push_back(*ri);
+        }
+        s.query.allContacts = true;
+        for (const json& jf : js.value("furniture", json::array())) {
+          const auto fi = sc.findRobot(jf.at("furniture").get<std::string>());
+          if (!fi) return fail("unknown furniture");
+          const auto v = sc.robots[static_cast<std::size_t>(*fi)].model->findVariable(
+              jf.at("joint").get<std::string>());
+          if (!v) return fail("unknown furniture joint");
+          s.furniture.push_back({*fi, *v, jf.at("from").get<double>(), jf.at("to").get<double>()});
+        }
+        a.segments.push_back(std::move(s));
+      }
+      plan.actions.push_back(std::move(a));
+    }
+    return plan;
+  } catch (const json::exception& e) {
+    return fail(std::string("malformed: ") + e.what());
+  }
 }
 
 }  // namespace tasp::tamp

@@ -144,3 +144,56 @@ std::string refinedPlanJson(const RefinedPlan& plan);
 std::string refinementLogJson(const RefinementLog& log);
 
 }  // namespace tasp::tamp
+
+namespace tasp::tamp {
+
+// ---------------------------------------------------------------- reading
+// Reads a "tasp.refined-plan/1" document against the project it was planned
+// for (robots, objects, groups and variables by name). nullopt with `error`
+// saying what and where when it does not fit.
+std::optional<RefinedPlan> readRefinedPlan(const std::string& json,
+                                           const project::LoadedProject& project,
+                                           std::string& error);
+
+// -------------------------------------------------------------- execution
+// Runs a refined plan in simulation through the skills (`tasp execute`).
+// Motions are played as planned while the world is where the plan expects
+// it. A black-box skill runs as its execution says: the built-in simulated
+// black box (the nominal effect, perturbed by Gaussian noise on the robot's
+// base and the furniture it moves, failing with its failure rate), or an
+// external program over the JSON protocol (docs/skill-protocol.md). When a
+// black box ends away from its nominal effect, every later action whose
+// start the world no longer matches gets its head motion planned again, from
+// where the world really is to the plan's own target; when that fails, the
+// action is refined again from scratch.
+struct ExecuteOptions {
+  std::optional<double> noise;        // overrides every built-in skill's noise
+  std::optional<double> failureRate;  // overrides every built-in skill's failure rate
+  std::uint64_t seed = 1;
+  Budget budget;
+  ProgressSink progress;
+};
+
+struct ExecutedAction {
+  std::string action;   // "(erase b1 e1)"
+  std::string skill;
+  // "as planned"; "head replanned" (the world was not where the plan
+  // expected: the head motion planned again to the planned target);
+  // "refined again" (that failed too: the action refined from scratch);
+  // "failed".
+  std::string outcome;
+  std::string message;  // what the skill said, the deviation, ...
+  double deviation = 0;  // largest difference between the end state and the nominal one
+};
+
+struct ExecuteResult {
+  bool success = false;
+  std::string reason;
+  std::vector<ExecutedAction> actions;
+  int refinedAgain = 0;  // actions whose head was replanned or that were refined again
+};
+
+ExecuteResult execute(const project::LoadedProject& project, const RefinedPlan& plan,
+                      const ExecuteOptions& options);
+
+}  // namespace tasp::tamp
