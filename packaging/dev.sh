@@ -13,9 +13,18 @@ case "${1:-}" in
   run)
     cmake --preset release > /dev/null
     cmake --build --preset release
-    # Main job, until the studio exists: plan a shipped example with the
-    # anytime planner for 10 s (each better plan is reported on stderr and
-    # written to the plan file), then check the plan with the validator.
+    # Main job, until the studio exists: the TASP planner on the paper's two
+    # experiments. Spot learns that the open door blocks the board and plans
+    # the 14-action plan; the plan is re-checked, written as JSON under
+    # build/release/spot-plan and run in simulation with noisy black boxes.
+    tasp=build/release/app/cli/tasp
+    $tasp plan "$root/projects/spot-erase-board/project.yaml" -v --out build/release/spot-plan
+    $tasp execute "$root/projects/spot-erase-board/project.yaml" \
+      --plan build/release/spot-plan/plan.json --noise 0.02
+    $tasp plan "$root/projects/bimanual-peanut-butter/project.yaml" --out build/release/pb-plan
+    # The symbolic planner alone: the anytime planner for 10 s on a classical
+    # example (each better plan is reported on stderr and written to the plan
+    # file), then the plan checked by the validator.
     demo="$root/projects/classical/blocks"
     build/release/app/cli/tasp solve --planner anytime --time-limit 10 \
       "$demo/domain.pddl" "$demo/problem.pddl" --plan-file build/release/blocks.plan
@@ -25,7 +34,6 @@ case "${1:-}" in
     # the left to the right half of the table around the wall; Spot is
     # refused by the closed door (naming it, exit 10 expected), then walks
     # through it open. Paths are written as JSON under build/release.
-    tasp=build/release/app/cli/tasp
     scenes="$root/projects/scenes"
     $tasp scene check "$scenes/iiwa_table.yaml"
     $tasp motion "$scenes/iiwa_table.yaml" --group arm --pose 0.5,-0.3,0.8,3.14159,0,0 \

@@ -2,7 +2,7 @@
 //   cmake --preset release && cmake --build --preset release --target tamp_bench
 //   build/release/tests/benchmarks/tamp_bench [--seeds N] [--project NAME]
 //       [--scaling-seeds K] [--rooms A..B] [--no-projects] [--no-scaling]
-//       [--keep-family DIR] [--no-sampling] [--sample-hz HZ]
+//       [--keep-family DIR] [--no-sampling] [--sample-hz HZ] [--time-limit S]
 //
 // 1. Every shipped project (TASP_PROJECTS/*/project.yaml, found at run time)
 //    planned with seeds 1..N: success rate, total planning time (median, min,
@@ -282,21 +282,36 @@ struct Run {
   std::string reason;
   tamp::Timings timings;
   double wall = 0;  // the whole tamp::plan call (collision world set-up included)
+  double cpu = 0;   // process CPU time over that call
   std::size_t length = 0, taskPlans = 0, attempts = 0, explanationAttempts = 0;
   std::uint64_t samples = 0, setupSamples = 0, collisionSamples = 0;
 };
 
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+double gWallSum = 0, gCpuSum = 0;  // over every tamp::plan call
+
+double gTimeLimit = 0;  // --time-limit: seconds per run on top of the project's, 0 = none
+
 Run planOnce(const project::LoadedProject& lp, std::uint64_t seed) {
   tamp::PlanOptions po;
   po.seed = seed;
+  if (gTimeLimit > 0) po.budget = Budget::seconds(gTimeLimit);
   const std::uint64_t t0 = sampler::gTotal.load(), s0 = sampler::gSetup.load(),
                       c0 = sampler::gCollision.load();
+  const double cpu0 = cpuSeconds();
   const auto w0 = Clock::now();
   sampler::gActive = true;
   tamp::PlanResult r = tamp::plan(lp, po);
   sampler::gActive = false;
   Run run;
   run.wall = secondsSince(w0);
+  run.cpu = cpuSeconds() - cpu0;
+  gWallSum += run.wall;
+  gCpuSum += run.cpu;
   run.samples = sampler::gTotal.load() - t0;
   run.setupSamples = sampler::gSetup.load() - s0;
   run.collisionSamples = sampler::gCollision.load() - c0;
@@ -435,7 +450,8 @@ void projectTable(int seeds, const std::string& only) {
     scene::MeshCache meshes;
     const project::LoadedProject lp = project::loadProject(file.string(), meshes);
     if (!lp.ok()) {
-      std::printf("| %-24s | %7s | %s\n", name.c_str(), "-", "does not load (below)");
+      std::printf("| %-24s | %7s |%s\n", name.c_str(), "no load",
+                  " - | - | - | - | - | - | - | - | - | - | - |");
       std::fflush(stdout);
       notes.push_back(name + ": does not load:\n" + lp.diagnostics.formatAll());
       continue;
@@ -696,14 +712,15 @@ void scalingTable(int seeds, int minRooms, int maxRooms, const std::string& keep
   std::fprintf(code ? stderr : stdout,
                "usage: %s [--seeds N] [--project NAME] [--scaling-seeds K] [--rooms A..B]\n"
                "          [--no-projects] [--no-scaling] [--keep-family DIR] [--no-sampling]\n"
-               "          [--sample-hz HZ]\n"
+               "          [--sample-hz HZ] [--time-limit S]\n"
                "  --seeds N          seeds 1..N per shipped project (default 20)\n"
                "  --project NAME     only projects/NAME\n"
                "  --scaling-seeds K  seeds 1..K per family member (default 5)\n"
                "  --rooms A..B       family sizes (default 2..8)\n"
                "  --keep-family DIR  write the generated family into DIR and keep it\n"
                "  --no-sampling      do not sample the collision-check share\n"
-               "  --sample-hz HZ     samples per CPU second (default 1000)\n",
+               "  --sample-hz HZ     samples per CPU second (default 1000)\n"
+               "  --time-limit S     cap each run at S seconds (default: the project's)\n",
                argv0);
   std::exit(code);
 }
@@ -750,6 +767,8 @@ int main(int argc, char** argv) {
       scaling = false;
     } else if (a == "--keep-family") {
       keep = value();
+    } else if (a == "--time-limit") {
+      gTimeLimit = intArg(argv[0], value());
     } else if (a == "--no-sampling") {
       hz = 0;
     } else if (a == "--sample-hz") {
@@ -787,5 +806,10 @@ int main(int argc, char** argv) {
   if (projects) projectTable(seeds, only);
   if (scaling) scalingTable(scalingSeeds, minRooms, maxRooms, keep);
   sampler::stop();
+  if (getloadavg(load, 3) < 0) load[0] = load[1] = load[2] = std::nan("");
+  std::printf(
+      "\nEnd: load average %.2f %.2f %.2f; tamp::plan CPU time %.1f s over %.1f s wall "
+      "(%.0f%%; below 100%% the process waited for a core)\n",
+      load[0], load[1], load[2], gCpuSum, gWallSum, gWallSum > 0 ? 100 * gCpuSum / gWallSum : 0.0);
   return 0;
 }

@@ -159,9 +159,10 @@ std::optional<Segment> planArm(Context& ctx, const SceneState& from, const scene
 // A straight joint-space move between two configurations, checked (with the
 // given bodies left out) and timed; nullopt (and `ctx` failed) on collision.
 std::optional<Segment> straightArm(Context& ctx, const SceneState& from,
-                                   const scene::JointGroup& group, const std::vector<double>& a,
-                                   const std::vector<double>& b, collision::CollisionQuery query,
-                                   const std::string& stage, std::string note) {
+                                   const scene::JointGroup& group,
+                                   std::vector<std::vector<double>> waypoints,
+                                   collision::CollisionQuery query, const std::string& stage,
+                                   std::string note) {
   Segment seg;
   seg.kind = SegmentKind::Skill;
   seg.robot = ctx.req.robot;
@@ -173,7 +174,7 @@ std::optional<Segment> straightArm(Context& ctx, const SceneState& from,
   for (int v : group.variables)
     seg.trajectory.variableNames.push_back(
         ctx.robot.model->variables()[static_cast<std::size_t>(v)].name);
-  seg.trajectory.waypoints = {a, b};
+  seg.trajectory.waypoints = std::move(waypoints);
   const auto check = ctx.world.checkMotion(from, ctx.req.robot, group.variables,
                                            seg.trajectory.waypoints, query, ctx.req.resolution);
   if (!check.valid) {
@@ -214,6 +215,40 @@ std::optional<std::vector<double>> ik(Context& ctx, const SceneState& seedState,
     return std::nullopt;
   }
   return res.solutions.front();
+}
+
+// A straight Cartesian move of the tool from `fromPose` (where `qFrom` puts
+// it) to `toPose` (same orientation), as joint configurations tracked by IK
+// at `steps` intermediate poses, each seeded from the one before: a joint-
+// space straight line between the ends can swing the arm through what the
+// hand is reaching into. nullopt (and `ctx` failed) when a pose cannot be
+// tracked or needs a joint jump.
+std::optional<std::vector<std::vector<double>>> cartesianChain(
+    Context& ctx, const SceneState& state, const scene::JointGroup& group,
+    const scene::EndEffector& ee, const std::vector<double>& qFrom, const Transform& fromPose,
+    const Transform& toPose, int steps, const collision::CollisionQuery& query,
+    const std::string& stage, const std::string& what) {
+  std::vector<std::vector<double>> out{qFrom};
+  SceneState seed = state;
+  setGroup(seed, ctx.req.robot, group, qFrom);
+  for (int k = 1; k <= steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    Transform target = toPose;
+    target.translation = fromPose.translation + t * (toPose.translation - fromPose.translation);
+    auto q = ik(ctx, seed, ee, target, query, stage, what, 2);
+    if (!q) return std::nullopt;
+    double jump = 0;
+    for (std::size_t i = 0; i < q->size(); ++i)
+      jump = std::max(jump, std::abs((*q)[i] - out.back()[i]));
+    if (jump > kMaxTrackingJump) {
+      ctx.fail(stage, "no-ik", what + " needs a joint jump of " + std::to_string(jump) + " rad", {},
+               *q);
+      return std::nullopt;
+    }
+    out.push_back(*q);
+    setGroup(seed, ctx.req.robot, group, *q);
+  }
+  return out;
 }
 
 // The direction the tool approaches along, in the tool frame: from the link
@@ -373,8 +408,9 @@ RefineOutcome refineMotion(Context& ctx, const SceneState& before, int sample) {
   auto obj = ctx.scene.findObject(objName);
   if (!obj) return ctx.fail("initiation", "invalid", "'" + objName + "' is not a scene object");
   if (picking && !ctx.scene.objects[static_cast<std::size_t>(*obj)].movable)
-    return ctx.fail("initiation", "invalid",
-                    "'" + objName + "' is fixed in the scene (not movable): it cannot be picked up");
+    return ctx.fail(
+        "initiation", "invalid",
+        "'" + objName + "' is fixed in the scene (not movable): it cannot be picked up");
   const scene::EndEffector* ee = endEffectorFor(
       ctx, spec.initiation.endEffector ? spec.initiation.endEffector->endEffector : "");
   if (!ee) return ctx.fail("initiation", "invalid", "the robot has no such end effector");
@@ -407,7 +443,8 @@ RefineOutcome refineMotion(Context& ctx, const SceneState& before, int sample) {
     if (!os || os->placements.empty())
       return ctx.fail("initiation", "invalid", "no placements on '" + surface + "'");
     auto surfacePose = entityPose(before, surface);
-    if (!surfacePose) return ctx.fail("initiation", "invalid", "'" + surface + "' is not in the scene");
+    if (!surfacePose)
+      return ctx.fail("initiation", "invalid", "'" + surface + "' is not in the scene");
     const Transform objectGoal =
         *surfacePose * os->placements[static_cast<std::size_t>(sample) % os->placements.size()];
     // tool = link * tip, object = link * linkToObject.
@@ -434,29 +471,46 @@ RefineOutcome refineMotion(Context& ctx, const SceneState& before, int sample) {
   if (!qContact) return ctx.out;
   SceneState seeded = before;
   setGroup(seeded, ctx.req.robot, *group, *qContact);
-  auto qPre = ik(ctx, seeded, *ee, pre, ctx.query(), "initiation", "the pose before " + what, 10);
-  if (!qPre) return ctx.out;
+  // The moves into and out of contact, tracked from the contact solution.
+  constexpr int kSteps = 4;
+  auto into = cartesianChain(ctx, seeded, *group, *ee, *qContact, tool, pre, kSteps, inContact,
+                             "initiation", "the approach of " + what);
+  if (!into) return ctx.out;
+  std::reverse(into->begin(), into->end());  // pre -> contact
+  const std::vector<double> qPre = into->front();
   SceneState afterContact = seeded;
   if (picking)
     afterContact.attach(*obj, ctx.req.robot, ee->link);
   else
     afterContact.detach(*obj);
-  auto qPost =
-      ik(ctx, afterContact, *ee, post, ctx.query(), "initiation", "the pose after " + what, 10);
-  if (!qPost) return ctx.out;
+  auto outOf = cartesianChain(ctx, afterContact, *group, *ee, *qContact, tool, post, kSteps,
+                              inContact, "initiation", "leaving " + what);
+  if (!outOf) return ctx.out;
+  const std::vector<double> qPost = outOf->back();
+  // The ends, away from the object, must be free with it counted.
+  for (const auto* q : {&qPre, &qPost}) {
+    SceneState probe = q == &qPre ? seeded : afterContact;
+    setGroup(probe, ctx.req.robot, *group, *q);
+    const auto r = ctx.world.check(probe, ctx.query());
+    if (r.collision)
+      return ctx.fail("initiation", "goal-in-collision",
+                      std::string(q == &qPre ? "the pose before " : "the pose after ") + what +
+                          " collides: " + r.describe(),
+                      r, *q);
+  }
 
-  auto head = planArm(ctx, before, *group, *qPre, SegmentKind::Head, "head", "to the pre-pose");
+  auto head = planArm(ctx, before, *group, qPre, SegmentKind::Head, "head", "to the pre-pose");
   if (!head) return ctx.out;
   SceneState atPre = before;
-  setGroup(atPre, ctx.req.robot, *group, *qPre);
-  auto approach = straightArm(ctx, atPre, *group, *qPre, *qContact, inContact, "skill",
+  setGroup(atPre, ctx.req.robot, *group, qPre);
+  auto approach = straightArm(ctx, atPre, *group, std::move(*into), inContact, "skill",
                               (picking ? "approach '" : "lower '") + objName + "'");
   if (!approach) return ctx.out;
-  auto leave = straightArm(ctx, afterContact, *group, *qContact, *qPost, inContact, "skill",
+  auto leave = straightArm(ctx, afterContact, *group, std::move(*outOf), inContact, "skill",
                            (picking ? "lift '" : "release '") + objName + "'");
   if (!leave) return ctx.out;
   SceneState afterSkill = afterContact;
-  setGroup(afterSkill, ctx.req.robot, *group, *qPost);
+  setGroup(afterSkill, ctx.req.robot, *group, qPost);
   ctx.out.segments = {std::move(*head), std::move(*approach), std::move(*leave)};
   if (!spec.tailToRest) return ctx.succeed(std::move(afterSkill));
   const auto rest = restConfiguration(ctx.scene, ctx.req.robot, *group);

@@ -1,5 +1,6 @@
 #include "abstract_state.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 #include <unordered_map>
@@ -62,7 +63,8 @@ std::optional<GroundStep> parseGroundStep(const std::string& text) {
 }
 
 TaskPlanOutcome planFrom(const pddl::Domain& domain, const pddl::Problem& problem,
-                         const AtomSet& state, const std::string& planner, const Budget& budget) {
+                         const AtomSet& state, const std::string& planner, const Budget& budget,
+                         const std::set<std::string>& forbidden) {
   const auto t0 = std::chrono::steady_clock::now();
   TaskPlanOutcome out;
   auto finish = [&]() -> TaskPlanOutcome& {
@@ -93,6 +95,13 @@ TaskPlanOutcome planFrom(const pddl::Domain& domain, const pddl::Problem& proble
     out.status = TaskPlanOutcome::Status::Error;
     out.message = "grounding failed: " + g.diagnostics.formatAll();
     return finish();
+  }
+  if (!forbidden.empty()) {
+    auto& ops = g.task->ops;
+    ops.erase(
+        std::remove_if(ops.begin(), ops.end(),
+                       [&](const symbolic::Operator& op) { return forbidden.count(op.name) > 0; }),
+        ops.end());
   }
   const symbolic::Task& task = *g.task;
   symbolic::SearchOptions so;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "abstract_state.hpp"
@@ -19,6 +20,7 @@ using scene::SceneState;
 
 constexpr int kExplainSamples = 4;     // failed samples re-run per candidate obstacle
 constexpr int kExplainCandidates = 4;  // candidate obstacles tried per failure
+constexpr int kMaxFallbackPlans = 3;   // task plans tried without an unexplained action, per step
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -114,6 +116,7 @@ class Loop {
     std::vector<SceneState> worlds;      // worlds[i] before actions[i]
     Learn learn;
     std::string reason;
+    std::string failedAction;  // Failed: the deepest step that could not be refined
   };
 
   RefineOutcome refineTaskPlan(const detail::TaskPlanOutcome& tp, int globalOffset,
@@ -266,8 +269,8 @@ Loop::RefineOutcome Loop::refineTaskPlan(const detail::TaskPlanOutcome& tp, int 
   std::vector<int> nextSample(static_cast<std::size_t>(n), 0);
   std::vector<int> visits(static_cast<std::size_t>(n), 0);
   int backtracks = 0;
-  const int maxBacktracks = 2 * samples;
-  std::string deepestReason;
+  const int maxBacktracks = samples;
+  std::string deepestReason, deepestAction;
   int deepest = -1;
   int i = 0;
   while (i < n) {
@@ -341,6 +344,7 @@ Loop::RefineOutcome Loop::refineTaskPlan(const detail::TaskPlanOutcome& tp, int 
     if (i >= deepest) {
       deepest = i;
       deepestReason = reason;
+      deepestAction = stepText(step);
     }
     if (reasoning_ && !failures.empty()) {
       if (auto learn =
@@ -366,6 +370,7 @@ Loop::RefineOutcome Loop::refineTaskPlan(const detail::TaskPlanOutcome& tp, int 
     if (j < 0 || ++backtracks > maxBacktracks) {
       out.kind = RefineOutcome::Kind::Failed;
       out.reason = deepestReason + (j < 0 ? "" : " (backtracking limit reached)");
+      out.failedAction = deepestAction;
       return out;
     }
     i = j;
@@ -397,14 +402,16 @@ PlanResult Loop::run() {
   std::vector<RefinedAction> prefix;
   std::vector<std::string> learnedAll;
   std::vector<std::string> justLearned;
+  std::set<std::string> forbidden;  // ground actions no refinement found, from this step
+  std::string firstFailure;
   const int maxPlans = std::max(1, project_.planner.maxReplans);
   for (taskPlanIndex_ = 1; taskPlanIndex_ <= maxPlans; ++taskPlanIndex_) {
     if (auto s = stopped(); s != StopReason::None)
       return finish(s == StopReason::Cancelled ? PlanStatus::Cancelled : PlanStatus::TimeLimit,
                     s == StopReason::Cancelled ? "cancelled" : "time limit reached");
     const int offset = static_cast<int>(prefix.size());
-    detail::TaskPlanOutcome tp =
-        detail::planFrom(domain_, problem_, abstract, project_.planner.taskPlanner, budget_);
+    detail::TaskPlanOutcome tp = detail::planFrom(domain_, problem_, abstract,
+                                                  project_.planner.taskPlanner, budget_, forbidden);
     log_.timings.taskPlanning += tp.seconds;
     TaskPlanRecord rec;
     rec.index = taskPlanIndex_;
@@ -417,6 +424,14 @@ PlanResult Loop::run() {
       case detail::TaskPlanOutcome::Status::Unsolvable: {
         rec.outcome = "unsolvable";
         log_.taskPlans.push_back(rec);
+        if (!forbidden.empty()) {
+          // Not a proof: the actions left out may work in another world.
+          std::string avoided;
+          for (const auto& f : forbidden) avoided += (avoided.empty() ? "" : ", ") + f;
+          return finish(PlanStatus::Failed, firstFailure + "; no other task plan avoids " +
+                                                avoided +
+                                                (reasoning_ ? "" : " (failure reasoning is off)"));
+        }
         std::string why =
             "no task plan from step " + std::to_string(offset + 1) + ": " + tp.message;
         if (!learnedAll.empty()) {
@@ -484,15 +499,27 @@ PlanResult Loop::run() {
           learnedAll.push_back(f);
         }
         justLearned = ro.learn.facts;
+        forbidden.clear();  // a new abstract state: every action may be tried again
         stored.outcome = "learned " + facts + " at step " + std::to_string(at + 1);
         for (auto& a : ro.actions) prefix.push_back(std::move(a));
         world = ro.worlds.back();
         continue;
       }
-      case RefineOutcome::Kind::Failed:
+      case RefineOutcome::Kind::Failed: {
+        // No object explains it: try a task plan without that action from
+        // here (ATAM's fallback; incomplete, since the action might be
+        // refinable in another world, so running out is not a proof).
         stored.outcome = "failed: " + ro.reason;
-        return finish(PlanStatus::Failed,
-                      ro.reason + (reasoning_ ? "" : " (failure reasoning is off)"));
+        if (firstFailure.empty()) firstFailure = ro.reason;
+        if (ro.failedAction.empty() || forbidden.count(ro.failedAction) ||
+            static_cast<int>(forbidden.size()) >= kMaxFallbackPlans || taskPlanIndex_ == maxPlans)
+          return finish(PlanStatus::Failed,
+                        firstFailure + (reasoning_ ? "" : " (failure reasoning is off)"));
+        forbidden.insert(ro.failedAction);
+        stored.outcome += "; next task plan without " + ro.failedAction;
+        justLearned.clear();
+        continue;
+      }
       case RefineOutcome::Kind::Stopped: {
         stored.outcome = "stopped";
         const bool cancelled = stopped() == StopReason::Cancelled;
