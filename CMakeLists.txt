@@ -35,7 +35,10 @@ if(TASP_WERROR)
   target_compile_options(tasp_build_flags INTERFACE -Werror)
 endif()
 if(TASP_SANITIZE)
-  target_compile_options(tasp_build_flags INTERFACE -fsanitize=address,undefined
+  # -O1: at -O0 the Eigen-based IK and our collision loops run tens of times
+  # slower under the sanitizers, which made the planner tests too slow for
+  # CI; -O1 keeps stack traces usable (the usual ASan advice).
+  target_compile_options(tasp_build_flags INTERFACE -fsanitize=address,undefined -O1
                          -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(tasp_build_flags INTERFACE -fsanitize=address,undefined)
 endif()

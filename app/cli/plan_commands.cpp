@@ -52,8 +52,8 @@ int runPlan(const PlanCommandOptions& o, const StopToken& stop) {
   if (!lp.ok()) return kInputError;
 
   tamp::PlanOptions po;
-  po.budget = o.timeLimit && *o.timeLimit > 0 ? Budget::seconds(*o.timeLimit, stop)
-                                              : Budget().withToken(stop);
+  po.budget = Budget().withToken(stop);
+  po.timeLimit = o.timeLimit;  // 0: no limit at all
   po.seed = o.seed;
   if (o.noFailureReasoning) po.failureReasoning = false;
   if (o.verbose)

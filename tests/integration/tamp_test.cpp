@@ -23,9 +23,19 @@ const fs::path kData = TASP_TEST_DATA;
 
 #if TASP_SANITIZED
 const std::vector<std::uint64_t> kSeeds{1};
+// Under ASan/UBSan the runs are tens of times slower: the projects' time
+// limits are for people, not for instrumented builds.
+constexpr double kTimeLimit = 1800;
 #else
 const std::vector<std::uint64_t> kSeeds{1, 2, 3, 4};
+constexpr double kTimeLimit = 120;
 #endif
+
+tasp::tamp::PlanOptions options() {
+  tasp::tamp::PlanOptions o;
+  o.timeLimit = kTimeLimit;
+  return o;
+}
 
 tasp::project::LoadedProject load(const fs::path& path) {
   static tasp::scene::MeshCache meshes;
@@ -40,7 +50,7 @@ const tasp::project::LoadedProject& spot() {
 }
 
 tasp::tamp::PlanResult planSpot(std::uint64_t seed, std::optional<bool> reasoning = {}) {
-  tasp::tamp::PlanOptions o;
+  tasp::tamp::PlanOptions o = options();
   o.seed = seed;
   o.failureReasoning = reasoning;
   return tasp::tamp::plan(spot(), o);
@@ -129,7 +139,7 @@ TEST(SpotEraseBoard, WithoutFailureReasoningReportsWhyInsteadOfAWrongPlan) {
 TEST(SpotEraseBoard, CancelledRunEndsPromptlyWithItsPartialLog) {
   tasp::StopSource stop;
   std::atomic<int> refined{0};
-  tasp::tamp::PlanOptions o;
+  tasp::tamp::PlanOptions o = options();
   o.budget = tasp::Budget().withToken(stop.token());
   o.progress = [&](const tasp::ProgressEvent& e) {
     if (e.kind == "tamp.refined" && ++refined == 3) stop.requestStop();
@@ -154,7 +164,7 @@ TEST(SpotEraseBoard, TimeLimitEndsTheRun) {
 TEST(SpotVariants, UnreachableBoardEndsWithAReason) {
   const auto lp = load(kData / "projects" / "spot-variants" / "board-unreachable.yaml");
   ASSERT_TRUE(lp.ok());
-  const auto r = tasp::tamp::plan(lp, {});
+  const auto r = tasp::tamp::plan(lp, options());
   EXPECT_EQ(r.status, tasp::tamp::PlanStatus::Failed) << r.reason;
   EXPECT_NE(r.reason.find("b1"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("guard"), std::string::npos) << r.reason;
@@ -166,7 +176,7 @@ TEST(SpotVariants, UnreachableBoardEndsWithAReason) {
 TEST(SpotVariants, SymbolicallyImpossibleIsUnsolvable) {
   const auto lp = load(kData / "projects" / "spot-variants" / "door-cannot-close.yaml");
   ASSERT_TRUE(lp.ok());
-  const auto r = tasp::tamp::plan(lp, {});
+  const auto r = tasp::tamp::plan(lp, options());
   EXPECT_EQ(r.status, tasp::tamp::PlanStatus::Unsolvable) << r.reason;
   EXPECT_NE(r.reason.find("(blocks d1 b1)"), std::string::npos) << r.reason;
 }
@@ -183,7 +193,7 @@ const tasp::project::LoadedProject& bimanual() {
 TEST(BimanualPeanutButter, HasThePapersPlanForSeveralSeeds) {
   for (std::uint64_t seed : kSeeds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    tasp::tamp::PlanOptions o;
+    tasp::tamp::PlanOptions o = options();
     o.seed = seed;
     const auto r = tasp::tamp::plan(bimanual(), o);
     ASSERT_EQ(r.status, tasp::tamp::PlanStatus::Solved) << r.reason;
@@ -208,7 +218,7 @@ TEST(BimanualPeanutButter, HasThePapersPlanForSeveralSeeds) {
 TEST(BimanualVariants, JarFixedToTheTableEndsWithTheReason) {
   const auto lp = load(kData / "projects" / "bimanual-variants" / "jar-fixed.yaml");
   ASSERT_TRUE(lp.ok());
-  const auto r = tasp::tamp::plan(lp, {});
+  const auto r = tasp::tamp::plan(lp, options());
   EXPECT_EQ(r.status, tasp::tamp::PlanStatus::Failed);
   EXPECT_NE(r.reason.find("'j0' is fixed in the scene"), std::string::npos) << r.reason;
 }

@@ -99,7 +99,8 @@ class Loop {
         options_(options) {
     seed_ = options.seed.value_or(project_.planner.seed);
     reasoning_ = options.failureReasoning.value_or(project_.planner.failureReasoning);
-    budget_ = options.budget.capped(project_.planner.timeLimit);
+    const double limit = options.timeLimit.value_or(project_.planner.timeLimit);
+    budget_ = limit > 0 ? options.budget.capped(limit) : options.budget;
   }
 
   PlanResult run();

@@ -114,7 +114,8 @@ struct PlanResult {
 };
 
 struct PlanOptions {
-  Budget budget;  // combined with the project's time_limit (the earlier wins)
+  Budget budget;  // combined with the time limit below (the earlier wins)
+  std::optional<double> timeLimit;        // seconds; overrides the project's time_limit
   ProgressSink progress;
   std::optional<std::uint64_t> seed;     // overrides the project's
   std::optional<bool> failureReasoning;  // overrides the project's
