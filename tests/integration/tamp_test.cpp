@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tasp/motion/motion.hpp"
 #include "tasp/project/project.hpp"
 #include "tasp/scene/mesh.hpp"
 #include "tasp/tamp/tamp.hpp"
@@ -367,6 +368,52 @@ TEST(PlanDocument, CheckerCatchesATrajectoryThroughAWall) {
   for (auto& w : bad.actions[0].segments[0].trajectory.waypoints) w[0] -= 3.0;
   const auto check = tasp::tamp::checkRefinedPlan(spot(), bad, 0.02);
   EXPECT_FALSE(check.valid);
+}
+
+}  // namespace
+
+namespace {
+
+// A black box with a termination end-effector envelope: the skill segment
+// ends with the tool where the envelope says.
+TEST(BlackBox, TerminationEndEffectorIsWhereTheSkillEnds) {
+  const fs::path file = kProjects / "spot-erase-board" / "project.yaml";
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::string anchor = "    execution: {builtin: true, noise: 0.0, failure_rate: 0.0}";
+  const auto at = text.rfind(anchor);  // Erase is the last skill
+  ASSERT_NE(at, std::string::npos);
+  text.insert(
+      at,
+      "    termination:\n"
+      "      end_effector: {name: gripper, relative_to: ?b, poses: [{xyz: [0.075, -0.1, 0.05], "
+      "rpy: [0, 0, 3.1416]}], position_tolerance: 0.01, orientation_tolerance: 0.05}\n"
+      "    touches: [?b]\n");
+  static tasp::scene::MeshCache meshes;
+  const auto lp = tasp::project::loadProjectFromString(text, file.string(), meshes);
+  ASSERT_TRUE(lp.ok()) << lp.diagnostics.formatAll();
+  auto o = options();
+  const auto r = tasp::tamp::plan(lp, o);
+  ASSERT_EQ(r.status, tasp::tamp::PlanStatus::Solved) << r.reason;
+  const auto& erase = r.plan->actions.back();
+  ASSERT_EQ(erase.skill, "Erase");
+  const auto skill = std::find_if(erase.segments.begin(), erase.segments.end(), [](const auto& s) {
+    return s.kind == tasp::skills::SegmentKind::Skill;
+  });
+  ASSERT_NE(skill, erase.segments.end());
+  tasp::scene::SceneState end = *skill->start;
+  for (std::size_t k = 0; k < skill->variables.size(); ++k)
+    end.setVariable(skill->robot, skill->variables[k], skill->trajectory.waypoints.back()[k]);
+  const auto& inst = lp.scene->robots[static_cast<std::size_t>(skill->robot)];
+  const auto tool =
+      tasp::motion::endEffectorPose(end, skill->robot, *inst.findEndEffector("gripper"));
+  const auto board = tasp::skills::entityPose(end, "b1");
+  ASSERT_TRUE(board);
+  EXPECT_TRUE(tasp::skills::endEffectorSatisfies(*lp.project->skills.back().termination.endEffector,
+                                                 *board, tool));
+  EXPECT_TRUE(tasp::tamp::checkRefinedPlan(lp, *r.plan, 0.02).valid);
 }
 
 }  // namespace

@@ -670,6 +670,30 @@ RefineOutcome refineBlackBox(Context& ctx, const SceneState& before, int sample)
   skill.trajectory.times = {0, kBlackBoxSeconds};
 
   SceneState afterSkill = atStart;
+  // Where the tool ends (termination end-effector envelope): the black box
+  // moved it there; the planner knows only the end, which must be reachable
+  // and free (what the skill touches aside) and is where the tail starts.
+  if (spec.termination.endEffector) {
+    if (!ee || !group) return ctx.fail("skill", "invalid", "unknown end effector");
+    const EndEffectorEnvelope& env = *spec.termination.endEffector;
+    auto objPose = entityPose(atStart, ctx.arg(env.relativeTo));
+    if (!objPose || env.poses.empty())
+      return ctx.fail("skill", "invalid", "bad termination end-effector envelope");
+    std::vector<int> touchObjects, touchRobots;
+    for (const std::string& t : spec.touches) {
+      if (auto o = ctx.scene.findObject(ctx.arg(t))) touchObjects.push_back(*o);
+      if (auto r = ctx.scene.findRobot(ctx.arg(t))) touchRobots.push_back(*r);
+    }
+    auto q = ik(ctx, atStart, *ee,
+                *objPose * env.poses[static_cast<std::size_t>(sample) % env.poses.size()],
+                ctx.query(touchObjects, touchRobots), "skill",
+                spec.name + "'s end pose relative to '" + ctx.arg(env.relativeTo) + "'", 20,
+                std::max(1e-3, env.positionTolerance), std::max(1e-2, env.orientationTolerance));
+    if (!q) return ctx.out;
+    skill.trajectory.waypoints.back() = *q;
+    skill.query = ctx.query(touchObjects, touchRobots);
+    setGroup(afterSkill, ctx.req.robot, *group, *q);
+  }
   if (auto err = applyFurniture(ctx, afterSkill, spec.termination.furniture, &skill.furniture))
     return ctx.fail("skill", "invalid", *err);
   if (!spec.termination.attach.empty()) {
@@ -688,7 +712,13 @@ RefineOutcome refineBlackBox(Context& ctx, const SceneState& before, int sample)
   }
   // The post-skill static model must not collide with the robot where it
   // stands (e.g. the open door with the robot that opened it).
-  const collision::CollisionReport post = ctx.world.check(afterSkill, ctx.query());
+  std::vector<int> touchedObjects, touchedRobots;
+  for (const std::string& t : spec.touches) {
+    if (auto o = ctx.scene.findObject(ctx.arg(t))) touchedObjects.push_back(*o);
+    if (auto r = ctx.scene.findRobot(ctx.arg(t))) touchedRobots.push_back(*r);
+  }
+  const collision::CollisionReport post =
+      ctx.world.check(afterSkill, ctx.query(touchedObjects, touchedRobots));
   if (post.collision) {
     const BasePose bp = basePoseOf(afterSkill, ctx.req.robot);
     return ctx.fail("post-skill", "post-skill-collision",

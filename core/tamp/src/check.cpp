@@ -48,7 +48,10 @@ struct Checker {
   }
 
   // Moves the world along a segment, checking continuity and collisions.
-  void replaySegment(SceneState& w, std::size_t ai, std::size_t si, const skills::Segment& seg) {
+  // `endsOnly`: a black box's own motion is unknown to the planner; only the
+  // configurations it starts and ends in are checked.
+  void replaySegment(SceneState& w, std::size_t ai, std::size_t si, const skills::Segment& seg,
+                     bool endsOnly = false) {
     const auto& traj = seg.trajectory;
     if (traj.waypoints.empty()) {
       problem(where(ai, si) + "no waypoints");
@@ -114,6 +117,21 @@ struct Checker {
       if (!isArg(lp.scene->robots[static_cast<std::size_t>(r)].name))
         problem(where(ai, si) + "ignores '" + lp.scene->robots[static_cast<std::size_t>(r)].name +
                 "', which the action is not about");
+    if (endsOnly) {
+      for (const auto& wp : traj.waypoints) {
+        SceneState at = w;
+        for (std::size_t k = 0; k < seg.variables.size(); ++k)
+          at.setVariable(seg.robot, seg.variables[k], wp[k]);
+        ++result.statesChecked;
+        if (const auto r = world.check(at, seg.query); r.collision) {
+          problem(where(ai, si) + "black-box end state collides: " + r.describe());
+          return;
+        }
+      }
+      for (std::size_t k = 0; k < seg.variables.size(); ++k)
+        w.setVariable(seg.robot, seg.variables[k], traj.waypoints.back()[k]);
+      return;
+    }
     const auto check =
         world.checkMotion(w, seg.robot, seg.variables, traj.waypoints, seg.query, resolution);
     std::size_t states = 0;
@@ -211,8 +229,15 @@ struct Checker {
                   args.at(spec.termination.placeOn) + "'");
       }
     }
-    // The post-skill world must be free of collisions.
-    const auto r = world.check(w, {});
+    // The post-skill world must be free of collisions (what the skill
+    // touches aside, when the arm holds where the skill left it).
+    collision::CollisionQuery q;
+    if (!spec.tailToRest)
+      for (const std::string& t : spec.touches) {
+        if (auto o = lp.scene->findObject(args.at(t))) q.ignoredObjects.push_back(*o);
+        if (auto rr = lp.scene->findRobot(args.at(t))) q.ignoredRobots.push_back(*rr);
+      }
+    const auto r = world.check(w, q);
     if (r.collision) problem(at + "the world after " + spec.name + " collides: " + r.describe());
   }
 
@@ -259,7 +284,9 @@ struct Checker {
             problem("action " + std::to_string(ai + 1) + " " + act.text() +
                     ": the tool is outside " + spec->name + "'s end-effector envelope");
         }
-        replaySegment(w, ai, si, seg);
+        replaySegment(
+            w, ai, si, seg,
+            seg.kind == skills::SegmentKind::Skill && spec->kind == skills::SkillKind::BlackBox);
         if (si == effectAfter) {
           applyEffects(w, *spec, args);
           applied = true;
