@@ -20,19 +20,22 @@ planner:
   # the task model (pick needs the cupboard open).
   failure_reasoning: false
 objects:
-  # Side grasps from the front (approach along +x, into the cupboard), the
-  # fingers closing along y; 2 cm and 3 cm above the mug's centre.
+  # Side grasps from the front (the tool's approach axis along the mug's +x,
+  # into the cupboard; the hand's x axis up), the fingers closing along y;
+  # 2 cm and 3 cm above the mug's centre. With the hand's x axis down the
+  # Panda can only reach this pose with its wrist turned over (joint 5 near
+  # its limit), and the motion plans in and out of the cupboard get slow.
   mug:
     grasps:
-      - {xyz: [0, 0, 0.02], rpy: [0, 1.5708, 0]}
-      - {xyz: [0, 0, 0.03], rpy: [0, 1.5708, 0]}
-  # On the side table (top 0.15 m above its centre), 2 mm above the top,
-  # turned so that the hand keeps pointing away from the robot.
+      - {xyz: [0, 0, 0.02], rpy: [0, -1.5708, 3.1416]}
+      - {xyz: [0, 0, 0.03], rpy: [0, -1.5708, 3.1416]}
+  # On the side table (its top 0.275 m above its centre), 2 mm above the
+  # top, turned so that the hand keeps pointing away from the robot.
   table:
     placements:
-      - {xyz: [0, -0.05, 0.202], rpy: [0, 0, 1.0]}
-      - {xyz: [0.05, -0.05, 0.202], rpy: [0, 0, 0.8]}
-      - {xyz: [-0.05, 0, 0.202], rpy: [0, 0, 1.3]}
+      - {xyz: [0, -0.05, 0.327], rpy: [0, 0, 1.03]}
+      - {xyz: [0.05, -0.1, 0.327], rpy: [0, 0, 0.9]}
+      - {xyz: [-0.05, 0, 0.327], rpy: [0, 0, 1.2]}
 skills:
   - name: OpenDoor
     action: open-door

@@ -1,5 +1,5 @@
-# "Move the obstacle out of the way first" (Lagriffoul et al. 2018's
-# non-monotonic problems): a Franka Panda at a table, a tall target box at
+# "Move the obstacle out of the way first" (non-monotonic problems, after
+# Lagriffoul et al. 2018): a Franka Panda at a table, a tall target box at
 # the back and a tall obstacle box right in front of it, between the robot
 # and the target. The target can only be grasped from the robot's side,
 # and the hand needs the space the obstacle takes.

@@ -1,12 +1,12 @@
-# panda-sussman: the Sussman anomaly (Lagriffoul et al. 2018, "Platform-
-# independent benchmarks for task and motion planning", problem 1) on a
-# Franka Panda. The difficulty is symbolic (the goals interact); geometry
-# only has to supply grasps, free spots on the table and stacking poses.
+# panda-sussman: the Sussman anomaly, one of the problems of Lagriffoul et
+# al. 2018 ("Platform-independent benchmarks for task and motion
+# planning"), on a Franka Panda. The difficulty is symbolic (the goals
+# interact); geometry only has to supply grasps, free spots on the table and
+# stacking poses.
 domain: domain.pddl
 problem: problem.pddl
 scene: scene.yaml
 robot: panda
-obstruction_predicate: blocks
 planner:
   time_limit: 30
   seed: 1
@@ -20,20 +20,32 @@ planner:
   failure_reasoning: false
 objects:
   # Top-down grasps: the tool 1 cm above the block's centre (finger tips
-  # 2.6 cm above its bottom), fingers closing along the block's y or x.
-  a: &block
+  # 2.6 cm above its bottom), the fingers closing along the block's y or x.
+  # Placements: another block on top, 2 mm above this one's top face,
+  # relative to this block's pose wherever it is at the time.
+  a:
     grasps:
       - {xyz: [0, 0, 0.01], rpy: [3.1416, 0, 0]}
       - {xyz: [0, 0, 0.01], rpy: [3.1416, 0, 1.5708]}
-    # Another block on top, 2 mm above this one's top face. Relative to
-    # this block's pose wherever it is at the time.
     placements:
       - {xyz: [0, 0, 0.052]}
-  b: *block
-  c: *block
-  # Free spots on the table (its top is 2.5 cm above its centre). The
-  # blocks' initial spots, (0.45, +-0.15), are not listed: the planner
-  # does not check a placed block against other unattached objects.
+  b:
+    grasps:
+      - {xyz: [0, 0, 0.01], rpy: [3.1416, 0, 0]}
+      - {xyz: [0, 0, 0.01], rpy: [3.1416, 0, 1.5708]}
+    placements:
+      - {xyz: [0, 0, 0.052]}
+  c:
+    grasps:
+      - {xyz: [0, 0, 0.01], rpy: [3.1416, 0, 0]}
+      - {xyz: [0, 0, 0.01], rpy: [3.1416, 0, 1.5708]}
+    placements:
+      - {xyz: [0, 0, 0.052]}
+  # Spots on the table, in its frame (its centre is at (0.5, 0, -0.03), its
+  # top 2.5 cm above that): world (0.45, 0), (0.6, 0.15), (0.6, -0.15),
+  # (0.6, 0). The i-th sample of Place uses the spot i mod 4. A spot taken
+  # by another block is refused (the placed block is checked against
+  # everything once the hand lets go) and the next sample is tried.
   table:
     placements:
       - {xyz: [-0.05, 0, 0.052]}

@@ -1,4 +1,4 @@
-# The Sussman anomaly (Lagriffoul et al. 2018, benchmark 1) for a Franka
+# The Sussman anomaly (after Lagriffoul et al. 2018) for a Franka
 # Panda mounted at the edge of a table. Three 5 cm blocks: c on a, a and b on
 # the table. The table top is at z = -0.005, 5 mm below the robot's base
 # plate, so the two do not touch.

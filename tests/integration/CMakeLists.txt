@@ -35,3 +35,11 @@ target_compile_definitions(tamp_test PRIVATE TASP_PROJECTS="${CMAKE_SOURCE_DIR}/
                                              TASP_EXAMPLE_SKILL="$<TARGET_FILE:tasp-example-skill>")
 add_dependencies(tamp_test tasp-example-skill)
 gtest_discover_tests(tamp_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# The teaching projects (panda-sussman, obstacle-first, cupboard-fetch).
+add_executable(teaching_projects_test teaching_projects_test.cpp)
+target_link_libraries(teaching_projects_test PRIVATE tasp_build_flags tasp::tamp tasp::project
+                      tasp::scene GTest::gtest_main)
+target_compile_definitions(teaching_projects_test PRIVATE TASP_PROJECTS="${CMAKE_SOURCE_DIR}/projects"
+                                                          TASP_SANITIZED=$<BOOL:${TASP_SANITIZE}>)
+gtest_discover_tests(teaching_projects_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -487,6 +487,20 @@ RefineOutcome refineMotion(Context& ctx, const SceneState& before, int sample) {
                               inContact, "initiation", "leaving " + what);
   if (!outOf) return ctx.out;
   const std::vector<double> qPost = outOf->back();
+  // A placed object must be free where it is left: against other objects
+  // too, which no check of the robot covers once the hand lets go.
+  if (!picking) {
+    collision::CollisionQuery placed = ctx.query();
+    placed.extraActiveObjects.push_back(*obj);
+    SceneState released = afterContact;  // the hand backed off
+    setGroup(released, ctx.req.robot, *group, qPost);
+    const auto r = ctx.world.check(released, placed);
+    if (r.collision)
+      return ctx.fail("skill", "post-skill-collision",
+                      "'" + objName + "' placed on '" + ctx.arg(spec.termination.placeOn) +
+                          "' collides: " + r.describe(),
+                      r, qPost);
+  }
   // The ends, away from the object, must be free with it counted.
   for (const auto* q : {&qPre, &qPost}) {
     SceneState probe = q == &qPre ? seeded : afterContact;

@@ -215,6 +215,13 @@ struct Checker {
       auto o = lp.scene->findObject(args.at(spec.termination.detach));
       if (o && w.attachment(*o) && w.attachment(*o)->robot == plan.robot)
         problem(at + "'" + args.at(spec.termination.detach) + "' is still held after " + spec.name);
+      if (o) {
+        collision::CollisionQuery placed;
+        placed.extraActiveObjects.push_back(*o);
+        if (const auto r = world.check(w, placed); r.collision)
+          problem(at + "'" + args.at(spec.termination.detach) +
+                  "' is left where it collides: " + r.describe());
+      }
       if (o && !spec.termination.placeOn.empty()) {
         const auto* os = lp.project->findObject(args.at(spec.termination.placeOn));
         auto surface = skills::entityPose(w, args.at(spec.termination.placeOn));

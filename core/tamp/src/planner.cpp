@@ -153,7 +153,8 @@ class Loop {
   int robot_ = -1;
   int taskPlanIndex_ = 0;
   RefinementLog log_;
-  std::vector<AtomSet> states_;  // abstract states along the task plan being refined
+  std::vector<AtomSet> states_;          // abstract states along the task plan being refined
+  std::vector<std::string> learnedAll_;  // every fact learned in this run
 };
 
 skills::RefineRequest Loop::requestFor(const GroundStep& step, const skills::SkillSpec& spec,
@@ -228,6 +229,10 @@ std::optional<Loop::Learn> Loop::explain(const GroundStep& step, const skills::S
     const std::string fact =
         "(" + project_.obstructionPredicate + " " + candidate + " " + target + ")";
     if (abstract.count(fact)) continue;  // already known: no progress from it
+    // Learned before and undone since: the plan that removed the obstacle
+    // put it back in the way (a placement sample), so the fix is in the
+    // samples, not in the task plan; let backtracking find it.
+    if (std::find(learnedAll_.begin(), learnedAll_.end(), fact) != learnedAll_.end()) continue;
     if (!objects_.fits(candidate, pred->params[0].types) ||
         !objects_.fits(target, pred->params[1].types))
       continue;
@@ -498,6 +503,7 @@ PlanResult Loop::run() {
         for (const auto& f : ro.learn.facts) {
           abstract.insert(f);
           learnedAll.push_back(f);
+          learnedAll_.push_back(f);
         }
         justLearned = ro.learn.facts;
         forbidden.clear();  // a new abstract state: every action may be tried again
