@@ -41,7 +41,6 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -438,12 +437,9 @@ void projectTable(int seeds, const std::string& only) {
       "| %-24s | %7s | %6s | %6s | %6s | %6s | %6s | %6s | %7s | %6s | %6s | %9s | %-12s |\n",
       "project", "solved", "median", "min", "max", "IQR", "task", "refine", "explain", "setup",
       "length", "attempts", "coll");
-  std::printf("|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(26, '-').c_str(),
-              std::string(9, '-').c_str(), std::string(8, '-').c_str(), std::string(8, '-').c_str(),
-              std::string(8, '-').c_str(), std::string(8, '-').c_str(), std::string(8, '-').c_str(),
-              std::string(8, '-').c_str(), std::string(9, '-').c_str(), std::string(8, '-').c_str(),
-              std::string(8, '-').c_str(), std::string(11, '-').c_str(),
-              std::string(14, '-').c_str());
+  std::printf(
+      "|--------------------------|---------|--------|--------|--------|--------|--------|"
+      "--------|---------|--------|--------|-----------|--------------|\n");
   std::vector<std::string> notes;
   for (const fs::path& file : files) {
     const std::string name = file.parent_path().filename().string();
