@@ -263,6 +263,18 @@ TEST(PlanCli, BadProjectsGetLocatedDiagnostics) {
               std::string::npos)
         << r.err;
   }
+  // A mesh the scene names is missing: located in the scene file, and the
+  // project says which of its files failed.
+  const std::string noMesh = (kData / "projects" / "bad" / "missing-mesh.yaml").string();
+  const CliRun mesh = run("project check " + noMesh);
+  EXPECT_EQ(mesh.code, 31);
+  EXPECT_NE(mesh.err.find("scene-missing-mesh.yaml:28:18: error: cannot load mesh"),
+            std::string::npos)
+      << mesh.err;
+  EXPECT_NE(mesh.err.find(noMesh + ":4:8: error: the scene `scene-missing-mesh.yaml` could not be "
+                                   "loaded (1 error)"),
+            std::string::npos)
+      << mesh.err;
   const CliRun missing = run("plan " + (kData / "projects" / "nope.yaml").string());
   EXPECT_EQ(missing.code, 31);
   EXPECT_NE(missing.err.find("nope.yaml"), std::string::npos) << missing.err;
