@@ -5,17 +5,17 @@
 namespace tasp::cli {
 
 enum ExitCode : int {
-  kSuccess = 0,         // plan found / plan valid / no errors
-  kUnsolvable = 10,     // proved: no plan exists
-  kPlanInvalid = 11,    // `validate`: the plan is not a valid plan
-  kNoPlanFound = 12,    // `plan`: no refinable plan found, and none proved impossible
+  kSuccess = 0,           // plan found / plan valid / no errors
+  kUnsolvable = 10,       // proved: no plan exists
+  kPlanInvalid = 11,      // `validate`: the plan is not a valid plan
+  kNoPlanFound = 12,      // `plan`: no refinable plan found, and none proved impossible
   kExecutionFailed = 13,  // `execute`: a skill failed or an action could not be refined again
-  kTimeLimit = 20,      // time limit reached without a plan
-  kMemoryLimit = 21,    // memory limit reached without a plan
-  kCancelled = 22,      // interrupted (SIGINT/SIGTERM) without a plan
-  kUsageError = 30,     // bad command line
-  kInputError = 31,     // unreadable file, syntax or semantic error, unsupported construct
-  kInternalError = 40,  // a bug: please report it with the input files
+  kTimeLimit = 20,        // time limit reached without a plan
+  kMemoryLimit = 21,      // memory limit reached without a plan
+  kCancelled = 22,        // interrupted (SIGINT/SIGTERM) without a plan
+  kUsageError = 30,       // bad command line
+  kInputError = 31,       // unreadable file, syntax or semantic error, unsupported construct
+  kInternalError = 40,    // a bug: please report it with the input files
 };
 
 }  // namespace tasp::cli

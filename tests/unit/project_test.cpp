@@ -482,9 +482,10 @@ TEST(ProjectDiagnostics, UnknownKeys) {
               "unknown key `time_limt` in planner; allowed keys: time_limit, seed, "
               "samples_per_action, max_replans, task_planner, motion_planner, motion_time_limit, "
               "resolution, failure_reasoning");
-  expectError(r, 11, 5,
-              "unknown key `initiaton` in skill; allowed keys: name, action, class, parameters, "
-              "initiation, termination, path_file, path, obstruction_target, touches, tail, execution");
+  expectError(
+      r, 11, 5,
+      "unknown key `initiaton` in skill; allowed keys: name, action, class, parameters, "
+      "initiation, termination, path_file, path, obstruction_target, touches, tail, execution");
   expectError(r, 12, 43,
               "unknown key `z` in base; allowed keys: relative_to, x, y, facing, yaw, "
               "yaw_tolerance, within");
@@ -938,10 +939,11 @@ TEST(ProjectDiagnostics, UnknownProblemObjectIsLocatedInTheProblem) {
             "            ghost - item)\n"
             "  (:init (hand-empty spot)) (:goal (open d1)))\n");
   LoadedProject r = dir.load(readFile(kMini / "project.yaml"));
-  expectError(r, 4, 13,
-              "object `ghost` is not a robot, furniture, object, location, region or end effector of scene "
-              "`scene.yaml`",
-              "problem.pddl");
+  expectError(
+      r, 4, 13,
+      "object `ghost` is not a robot, furniture, object, location, region or end effector of scene "
+      "`scene.yaml`",
+      "problem.pddl");
   // e1 is movable in the scene but not in the problem: a warning at `scene:`.
   expectDiagnostic(r, Severity::Warning, "project.yaml", 4, 8,
                    "movable object `e1` of scene `scene.yaml` is not an object of the problem or "
@@ -958,7 +960,8 @@ TEST(ProjectDiagnostics, DomainConstantMustBeASceneEntity) {
   dir.write("domain.pddl", domain);
   LoadedProject r = dir.load(readFile(kMini / "project.yaml"));
   expectError(r, 5, 20,
-              "constant `attic` is not a robot, furniture, object, location, region or end effector of scene "
+              "constant `attic` is not a robot, furniture, object, location, region or end "
+              "effector of scene "
               "`scene.yaml`",
               "domain.pddl");
   EXPECT_EQ(errorCount(r), 1u) << r.diagnostics.formatAll();

@@ -49,8 +49,9 @@ constexpr std::array<std::string_view, 9> kPlannerKeys{
     "motion_time_limit", "resolution",   "failure_reasoning"};
 constexpr std::array<std::string_view, 2> kObjectKeys{"grasps", "placements"};
 constexpr std::array<std::string_view, 12> kSkillKeys{
-    "name",        "action",    "class", "parameters",         "initiation", "termination",
-    "path_file",   "path",      "obstruction_target", "touches", "tail",     "execution"};
+    "name",        "action",    "class", "parameters",         "initiation",
+    "termination", "path_file", "path",  "obstruction_target", "touches",
+    "tail",        "execution"};
 constexpr std::array<std::string_view, 5> kInitiationKeys{"base", "end_effector", "holding",
                                                           "hand_empty", "gripper_opening"};
 constexpr std::array<std::string_view, 6> kTerminationKeys{"base",   "end_effector", "furniture",
@@ -634,8 +635,8 @@ class ProjectLoader {
         if (*t == "rest" || *t == "hold")
           s.tailToRest = *t == "rest";
         else
-          r_.error(x->mark, "`tail` of " + label + " must be `rest` or `hold`, got " +
-                                tasp::quoted(*t));
+          r_.error(x->mark,
+                   "`tail` of " + label + " must be `rest` or `hold`, got " + tasp::quoted(*t));
       }
     }
     if (const Value* x = f->get("execution")) execution(*x, s, label);

@@ -114,8 +114,8 @@ struct PlanResult {
 };
 
 struct PlanOptions {
-  Budget budget;  // combined with the time limit below (the earlier wins)
-  std::optional<double> timeLimit;        // seconds; overrides the project's time_limit
+  Budget budget;                    // combined with the time limit below (the earlier wins)
+  std::optional<double> timeLimit;  // seconds; overrides the project's time_limit
   ProgressSink progress;
   std::optional<std::uint64_t> seed;     // overrides the project's
   std::optional<bool> failureReasoning;  // overrides the project's
@@ -176,14 +176,14 @@ struct ExecuteOptions {
 };
 
 struct ExecutedAction {
-  std::string action;   // "(erase b1 e1)"
+  std::string action;  // "(erase b1 e1)"
   std::string skill;
   // "as planned"; "head replanned" (the world was not where the plan
   // expected: the head motion planned again to the planned target);
   // "refined again" (that failed too: the action refined from scratch);
   // "failed".
   std::string outcome;
-  std::string message;  // what the skill said, the deviation, ...
+  std::string message;   // what the skill said, the deviation, ...
   double deviation = 0;  // largest difference between the end state and the nominal one
 };
 
