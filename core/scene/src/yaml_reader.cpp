@@ -372,8 +372,11 @@ std::vector<std::size_t> maskFlowQuestionMarks(std::string& t) {
   std::size_t lineIndent = 0;  // spaces, then `- ` sequence indicators
   // After a block scalar header: content lines must be indented more than
   // the header's line; the first one fixes the content indentation.
-  std::optional<std::size_t> blockHeaderIndent;
-  std::optional<std::size_t> blockContentIndent;
+  // kNone when not in a block scalar. (Plain integers: GCC 12 at -O3 warns
+  // falsely that std::optional<std::size_t> here may be used uninitialised.)
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t blockHeaderIndent = kNone;
+  std::size_t blockContentIndent = kNone;
   for (std::size_t i = 0; i < n; ++i) {
     if (i == lineStart && quote == Quote::None) {
       std::size_t j = i;
@@ -386,17 +389,17 @@ std::vector<std::size_t> maskFlowQuestionMarks(std::string& t) {
       }
       lineIndent = j - i;
       bool inBlock = false;
-      if (blockHeaderIndent) {
+      if (blockHeaderIndent != kNone) {
         if (blank) {
           inBlock = true;
-        } else if (spaces > *blockHeaderIndent) {
+        } else if (spaces > blockHeaderIndent) {
           blockContentIndent = spaces;
           inBlock = true;
         }
-        blockHeaderIndent.reset();
-      } else if (blockContentIndent) {
-        inBlock = blank || spaces >= *blockContentIndent;
-        if (!inBlock) blockContentIndent.reset();
+        blockHeaderIndent = kNone;
+      } else if (blockContentIndent != kNone) {
+        inBlock = blank || spaces >= blockContentIndent;
+        if (!inBlock) blockContentIndent = kNone;
       }
       if (inBlock) {
         i = endOfLine(i);
