@@ -7,11 +7,7 @@
 namespace tasp::skills {
 namespace {
 
-double wrapAngle(double a) {
-  while (a > std::numbers::pi) a -= 2 * std::numbers::pi;
-  while (a < -std::numbers::pi) a += 2 * std::numbers::pi;
-  return a;
-}
+using scene::wrapAngle;
 
 double yawOf(const scene::Mat3& r) { return std::atan2(r(1, 0), r(0, 0)); }
 
@@ -31,6 +27,19 @@ const char* kindName(SkillKind kind) {
     case SkillKind::BlackBox: return "black_box";
   }
   return "?";
+}
+
+Binding bindArguments(const SkillSpec& spec, const std::vector<std::string>& args) {
+  Binding b;
+  for (std::size_t i = 0; i < spec.parameters.size() && i < args.size(); ++i)
+    b[spec.parameters[i]] = args[i];
+  return b;
+}
+
+std::string endEffectorName(const std::string& nameOrParameter, const Binding& args) {
+  if (nameOrParameter.empty() || nameOrParameter[0] != '?') return nameOrParameter;
+  auto it = args.find(nameOrParameter);
+  return it == args.end() ? std::string() : it->second;
 }
 
 std::optional<scene::Transform> entityPose(const scene::SceneState& state, std::string_view name) {

@@ -47,6 +47,15 @@ struct Context {
     return it == req.args.end() ? std::string() : it->second;
   }
 
+  // Adds the objects and robots the skill `touches` (its own arguments) to
+  // lists of bodies to leave out of the skill's checks.
+  void addTouched(std::vector<int>& objects, std::vector<int>& robots) const {
+    for (const std::string& t : req.spec->touches) {
+      if (auto o = scene.findObject(arg(t))) objects.push_back(*o);
+      if (auto r = scene.findRobot(arg(t))) robots.push_back(*r);
+    }
+  }
+
   [[nodiscard]] collision::CollisionQuery query(std::vector<int> ignoreObjects = {},
                                                 std::vector<int> ignoreRobots = {}) const {
     collision::CollisionQuery q;
@@ -264,8 +273,7 @@ Transform backedOff(const Transform& tool, const scene::EndEffector& ee, double 
 }
 
 const scene::EndEffector* endEffectorFor(const Context& ctx, const std::string& name) {
-  if (!name.empty() && name[0] == '?') return ctx.robot.findEndEffector(ctx.arg(name));
-  if (!name.empty()) return ctx.robot.findEndEffector(name);
+  if (!name.empty()) return ctx.robot.findEndEffector(endEffectorName(name, ctx.req.args));
   return ctx.robot.endEffectors.empty() ? nullptr : &ctx.robot.endEffectors.front();
 }
 
@@ -462,10 +470,7 @@ RefineOutcome refineMotion(Context& ctx, const SceneState& before, int sample) {
   // the fingers close on it), then the poses before and after, seeded from
   // the contact solution.
   std::vector<int> touchObjects{*obj}, touchRobots;
-  for (const std::string& t : spec.touches) {
-    if (auto o = ctx.scene.findObject(ctx.arg(t))) touchObjects.push_back(*o);
-    if (auto r = ctx.scene.findRobot(ctx.arg(t))) touchRobots.push_back(*r);
-  }
+  ctx.addTouched(touchObjects, touchRobots);
   const collision::CollisionQuery inContact = ctx.query(touchObjects, touchRobots);
   auto qContact = ik(ctx, before, *ee, tool, inContact, "initiation", what);
   if (!qContact) return ctx.out;
@@ -557,10 +562,7 @@ RefineOutcome refinePlayback(Context& ctx, const SceneState& before) {
   if (!spec.termination.attach.empty())
     if (auto o = ctx.scene.findObject(ctx.arg(spec.termination.attach))) heldObjects.push_back(*o);
   std::vector<int> touchRobots = moved;
-  for (const std::string& t : spec.touches) {
-    if (auto o = ctx.scene.findObject(ctx.arg(t))) heldObjects.push_back(*o);
-    if (auto r = ctx.scene.findRobot(ctx.arg(t))) touchRobots.push_back(*r);
-  }
+  ctx.addTouched(heldObjects, touchRobots);
   const collision::CollisionQuery pathQuery = ctx.query(heldObjects, touchRobots);
 
   // Track the path: the first pose from scratch, then each from the last.
@@ -644,6 +646,9 @@ RefineOutcome refineBlackBox(Context& ctx, const SceneState& before, int sample)
       ctx, spec.initiation.endEffector ? spec.initiation.endEffector->endEffector : "");
   const scene::JointGroup* group = ee ? ctx.robot.findGroup(ee->group) : nullptr;
 
+  std::vector<int> touchedObjects, touchedRobots;  // left out of the skill's own checks
+  ctx.addTouched(touchedObjects, touchedRobots);
+
   SceneState atStart = before;
   std::optional<Segment> head;
   if (spec.initiation.endEffector) {
@@ -693,19 +698,14 @@ RefineOutcome refineBlackBox(Context& ctx, const SceneState& before, int sample)
     auto objPose = entityPose(atStart, ctx.arg(env.relativeTo));
     if (!objPose || env.poses.empty())
       return ctx.fail("skill", "invalid", "bad termination end-effector envelope");
-    std::vector<int> touchObjects, touchRobots;
-    for (const std::string& t : spec.touches) {
-      if (auto o = ctx.scene.findObject(ctx.arg(t))) touchObjects.push_back(*o);
-      if (auto r = ctx.scene.findRobot(ctx.arg(t))) touchRobots.push_back(*r);
-    }
     auto q = ik(ctx, atStart, *ee,
                 *objPose * env.poses[static_cast<std::size_t>(sample) % env.poses.size()],
-                ctx.query(touchObjects, touchRobots), "skill",
+                ctx.query(touchedObjects, touchedRobots), "skill",
                 spec.name + "'s end pose relative to '" + ctx.arg(env.relativeTo) + "'", 20,
                 std::max(1e-3, env.positionTolerance), std::max(1e-2, env.orientationTolerance));
     if (!q) return ctx.out;
     skill.trajectory.waypoints.back() = *q;
-    skill.query = ctx.query(touchObjects, touchRobots);
+    skill.query = ctx.query(touchedObjects, touchedRobots);
     setGroup(afterSkill, ctx.req.robot, *group, *q);
   }
   if (auto err = applyFurniture(ctx, afterSkill, spec.termination.furniture, &skill.furniture))
@@ -726,11 +726,6 @@ RefineOutcome refineBlackBox(Context& ctx, const SceneState& before, int sample)
   }
   // The post-skill static model must not collide with the robot where it
   // stands (e.g. the open door with the robot that opened it).
-  std::vector<int> touchedObjects, touchedRobots;
-  for (const std::string& t : spec.touches) {
-    if (auto o = ctx.scene.findObject(ctx.arg(t))) touchedObjects.push_back(*o);
-    if (auto r = ctx.scene.findRobot(ctx.arg(t))) touchedRobots.push_back(*r);
-  }
   const collision::CollisionReport post =
       ctx.world.check(afterSkill, ctx.query(touchedObjects, touchedRobots));
   if (post.collision) {

@@ -17,19 +17,6 @@ namespace {
 
 using scene::SceneState;
 
-double wrap(double a) {
-  while (a > std::numbers::pi) a -= 2 * std::numbers::pi;
-  while (a < -std::numbers::pi) a += 2 * std::numbers::pi;
-  return a;
-}
-
-// An envelope's end effector: a name, or a parameter bound to one.
-std::string eeName(const std::string& name, const skills::Binding& args) {
-  if (name.empty() || name[0] != '?') return name;
-  auto it = args.find(name);
-  return it == args.end() ? std::string() : it->second;
-}
-
 struct Checker {
   const project::LoadedProject& lp;
   const RefinedPlan& plan;
@@ -62,7 +49,7 @@ struct Checker {
       const auto now = skills::basePoseOf(w, seg.robot);
       const auto& first = traj.waypoints.front();
       if (first.size() != 3 || std::hypot(first[0] - now.x, first[1] - now.y) > 1e-6 ||
-          std::abs(wrap(first[2] - now.yaw)) > 1e-6) {
+          std::abs(scene::wrapAngle(first[2] - now.yaw)) > 1e-6) {
         problem(where(ai, si) + "base path does not start where the robot is");
         return;
       }
@@ -70,15 +57,15 @@ struct Checker {
       for (std::size_t k = 0; k + 1 < traj.waypoints.size(); ++k) {
         const auto& a = traj.waypoints[k];
         const auto& b = traj.waypoints[k + 1];
-        const double d =
-            std::max({std::abs(b[0] - a[0]), std::abs(b[1] - a[1]), std::abs(wrap(b[2] - a[2]))});
+        const double d = std::max({std::abs(b[0] - a[0]), std::abs(b[1] - a[1]),
+                                   std::abs(scene::wrapAngle(b[2] - a[2]))});
         const int n = std::max(1, static_cast<int>(std::ceil(d / resolution)));
         for (int s = 0; s <= n; ++s) {
           const double t = static_cast<double>(s) / n;
           SceneState at = w;
-          at.setBasePose(seg.robot, scene::Transform::planar(a[0] + t * (b[0] - a[0]),
-                                                             a[1] + t * (b[1] - a[1]),
-                                                             a[2] + t * wrap(b[2] - a[2]), z));
+          at.setBasePose(seg.robot, scene::Transform::planar(
+                                        a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]),
+                                        a[2] + t * scene::wrapAngle(b[2] - a[2]), z));
           ++result.statesChecked;
           const auto r = world.check(at, seg.query);
           if (r.collision) {
@@ -163,9 +150,9 @@ struct Checker {
     }
     const auto& inst = lp.scene->robots[static_cast<std::size_t>(plan.robot)];
     const scene::EndEffector* ee =
-        spec.initiation.endEffector
-            ? inst.findEndEffector(eeName(spec.initiation.endEffector->endEffector, args))
-            : (inst.endEffectors.empty() ? nullptr : &inst.endEffectors[0]);
+        spec.initiation.endEffector ? inst.findEndEffector(skills::endEffectorName(
+                                          spec.initiation.endEffector->endEffector, args))
+                                    : (inst.endEffectors.empty() ? nullptr : &inst.endEffectors[0]);
     if (!spec.termination.attach.empty() && ee) {
       if (auto o = lp.scene->findObject(args.at(spec.termination.attach)))
         w.attach(*o, plan.robot, ee->link);
@@ -264,9 +251,7 @@ struct Checker {
           problem("action " + std::to_string(ai + 1) + " has motion but no skill");
         continue;
       }
-      skills::Binding args;
-      for (std::size_t k = 0; k < spec->parameters.size() && k < act.args.size(); ++k)
-        args[spec->parameters[k]] = act.args[k];
+      const skills::Binding args = skills::bindArguments(*spec, act.args);
       checkInitiation(w, ai, *spec, args);
       // Effects take place after the first skill segment for motion-planned
       // skills (between approach and retreat), after the last one otherwise.
@@ -283,7 +268,7 @@ struct Checker {
             spec->kind == skills::SkillKind::BlackBox && !applied) {
           const auto& env = *spec->initiation.endEffector;
           const auto& inst = lp.scene->robots[static_cast<std::size_t>(plan.robot)];
-          const auto* ee = inst.findEndEffector(eeName(env.endEffector, args));
+          const auto* ee = inst.findEndEffector(skills::endEffectorName(env.endEffector, args));
           auto obj =
               skills::entityPose(w, args.count(env.relativeTo) ? args.at(env.relativeTo) : "");
           if (ee && obj &&

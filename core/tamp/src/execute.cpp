@@ -15,25 +15,17 @@ namespace {
 
 using scene::SceneState;
 
-double wrap(double a) {
-  while (a > std::numbers::pi) a -= 2 * std::numbers::pi;
-  while (a < -std::numbers::pi) a += 2 * std::numbers::pi;
-  return a;
-}
-
-skills::Binding bindingOf(const skills::SkillSpec& spec, const RefinedAction& a) {
-  skills::Binding b;
-  for (std::size_t i = 0; i < spec.parameters.size() && i < a.args.size(); ++i)
-    b[spec.parameters[i]] = a.args[i];
-  return b;
-}
-
-std::string eeNameOf(const skills::SkillSpec& spec, const skills::Binding& args) {
-  if (!spec.initiation.endEffector) return "";
-  const std::string& n = spec.initiation.endEffector->endEffector;
-  if (n.empty() || n[0] != '?') return n;
-  auto it = args.find(n);
-  return it == args.end() ? "" : it->second;
+// Where a skill's effects take place among its segments: after the first
+// skill segment for motion-planned skills (between approach and leaving),
+// after the last one otherwise; segments.size() when there is none.
+std::size_t effectIndex(const std::vector<skills::Segment>& segments, skills::SkillKind kind) {
+  std::size_t at = segments.size();
+  for (std::size_t s = 0; s < segments.size(); ++s)
+    if (segments[s].kind == skills::SegmentKind::Skill) {
+      at = s;
+      if (kind == skills::SkillKind::MotionPlanned) break;
+    }
+  return at;
 }
 
 // The skill's nominal effect on the world: the termination envelope.
@@ -48,7 +40,10 @@ void applyEffects(SceneState& w, int robot, const skills::SkillSpec& spec,
         w.setVariable(*fi, *v, c.value);
   }
   const auto& inst = sc.robots[static_cast<std::size_t>(robot)];
-  const std::string eeName = eeNameOf(spec, args);
+  const std::string eeName =
+      spec.initiation.endEffector
+          ? skills::endEffectorName(spec.initiation.endEffector->endEffector, args)
+          : std::string();
   const scene::EndEffector* ee = eeName.empty()
                                      ? (inst.endEffectors.empty() ? nullptr : &inst.endEffectors[0])
                                      : inst.findEndEffector(eeName);
@@ -81,7 +76,8 @@ double deviation(const SceneState& a, const SceneState& b) {
   for (std::size_t r = 0; r < sc.robots.size(); ++r) {
     const int ri = static_cast<int>(r);
     const auto pa = skills::basePoseOf(a, ri), pb = skills::basePoseOf(b, ri);
-    d = std::max({d, std::hypot(pa.x - pb.x, pa.y - pb.y), std::abs(wrap(pa.yaw - pb.yaw))});
+    d = std::max(
+        {d, std::hypot(pa.x - pb.x, pa.y - pb.y), std::abs(scene::wrapAngle(pa.yaw - pb.yaw))});
     const auto qa = a.configuration(ri), qb = b.configuration(ri);
     for (std::size_t v = 0; v < qa.size() && v < qb.size(); ++v)
       d = std::max(d, std::abs(qa[v] - qb[v]));
@@ -123,7 +119,7 @@ class Executor {
         out.actions.push_back(ex);
         continue;
       }
-      const skills::Binding args = bindingOf(*spec, act);
+      const skills::Binding args = skills::bindArguments(*spec, act.args);
       // The world the plan expects here, played from the plan alone.
       SceneState expectedBefore = expected_;
       playPlanned(expected_, act, *spec, args);
@@ -151,14 +147,7 @@ class Executor {
       } else {
         ex.outcome = "as planned";
       }
-      // Effects take place after the first skill segment for motion-planned
-      // skills (between approach and leaving), after the last otherwise.
-      std::size_t effectAfter = segments.size();
-      for (std::size_t s = 0; s < segments.size(); ++s)
-        if (segments[s].kind == skills::SegmentKind::Skill) {
-          effectAfter = s;
-          if (spec->kind == skills::SkillKind::MotionPlanned) break;
-        }
+      const std::size_t effectAfter = effectIndex(segments, spec->kind);
       bool applied = false;
       for (std::size_t s = 0; s < segments.size(); ++s) {
         playSegment(state_, segments[s]);
@@ -203,12 +192,7 @@ class Executor {
   // Plays an action as planned with its nominal effects.
   void playPlanned(SceneState& w, const RefinedAction& act, const skills::SkillSpec& spec,
                    const skills::Binding& args) const {
-    std::size_t effectAfter = act.segments.size();
-    for (std::size_t s = 0; s < act.segments.size(); ++s)
-      if (act.segments[s].kind == skills::SegmentKind::Skill) {
-        effectAfter = s;
-        if (spec.kind == skills::SkillKind::MotionPlanned) break;
-      }
+    const std::size_t effectAfter = effectIndex(act.segments, spec.kind);
     for (std::size_t s = 0; s < act.segments.size(); ++s) {
       playSegment(w, act.segments[s]);
       if (s == effectAfter) applyEffects(w, plan_.robot, spec, args);
@@ -344,7 +328,7 @@ class Executor {
       if (const auto* ns = lp_.project->findSkillForAction(plan_.actions[i + 1].action);
           ns && ns->initiation.base) {
         req.nextBase = &*ns->initiation.base;
-        req.nextArgs = bindingOf(*ns, plan_.actions[i + 1]);
+        req.nextArgs = skills::bindArguments(*ns, plan_.actions[i + 1].args);
       }
     // The planned sample first (the same grasp or placement keeps the rest
     // of the plan valid), then the others.

@@ -128,11 +128,8 @@ class Loop {
                                const AtomSet& abstract, int globalStep);
   skills::RefineRequest requestFor(const GroundStep& step, const skills::SkillSpec& spec,
                                    const GroundStep* next) const;
-  skills::Binding bind(const skills::SkillSpec& spec, const GroundStep& step) const {
-    skills::Binding b;
-    for (std::size_t i = 0; i < spec.parameters.size() && i < step.args.size(); ++i)
-      b[spec.parameters[i]] = step.args[i];
-    return b;
+  static skills::Binding bind(const skills::SkillSpec& spec, const GroundStep& step) {
+    return skills::bindArguments(spec, step.args);
   }
   void progress(const std::string& kind, std::string message,
                 std::vector<std::pair<std::string, double>> figures = {}) {

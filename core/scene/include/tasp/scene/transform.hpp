@@ -107,6 +107,14 @@ struct Transform {
   }
 };
 
+// An angle brought into [-pi, pi] (headings, yaw differences).
+inline double wrapAngle(double a) {
+  constexpr double kPi = 3.14159265358979323846;
+  while (a > kPi) a -= 2 * kPi;
+  while (a < -kPi) a += 2 * kPi;
+  return a;
+}
+
 // Rotation angle (radians, in [0, pi]) between two orientations.
 double angleBetween(const Mat3& a, const Mat3& b);
 

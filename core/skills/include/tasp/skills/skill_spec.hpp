@@ -73,4 +73,12 @@ struct ObjectSpec {
   SourceRange where;
 };
 
+// The arguments of a grounded action bound to the skill's parameter names,
+// in order.
+Binding bindArguments(const SkillSpec& spec, const std::vector<std::string>& args);
+
+// The end effector an envelope names: the name itself, or the object bound
+// to it when it is a parameter ("?h"); "" when that parameter is unbound.
+std::string endEffectorName(const std::string& nameOrParameter, const Binding& args);
+
 }  // namespace tasp::skills
