@@ -22,6 +22,12 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev  # OMPL 1.5.2 needs these explicitly
   libyaml-cpp-dev             # scene and project files (YAML)
   nlohmann-json3-dev          # JSON output (robot info, paths)
+  # the studio (issue 5): Qt 6 widgets + OpenGL widget, QScintilla editor,
+  # OpenSceneGraph 3D view; Xvfb and Mesa for GUI tests without a display
+  qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libgl-dev
+  libqscintilla2-qt6-dev
+  libopenscenegraph-dev
+  xvfb xauth libgl1-mesa-dri
 )
 
 missing=()

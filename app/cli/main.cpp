@@ -171,6 +171,9 @@ int main(int argc, char** argv) {
                       "and plan.txt into this folder");
   planCmd->add_flag("--no-failure-reasoning", po.noFailureReasoning,
                     "Do not explain failures with obstruction facts (for comparison)");
+  planCmd->add_flag("--anytime", po.anytime,
+                    "After the first refined plan, look for ones with fewer actions until none "
+                    "exists or the time limit is reached; --out is rewritten on every better plan");
   bool noCheck = false;
   planCmd->add_flag("--no-check", noCheck, "Skip the independent re-check of the refined plan");
   planCmd->add_flag("-v,--verbose", po.verbose, "Print progress events on stderr");

@@ -56,24 +56,30 @@ int runPlan(const PlanCommandOptions& o, const StopToken& stop) {
   po.timeLimit = o.timeLimit;  // 0: no limit at all
   po.seed = o.seed;
   if (o.noFailureReasoning) po.failureReasoning = false;
+  if (o.anytime) po.anytime = true;
   if (o.verbose)
     po.progress = [](const ProgressEvent& e) {
       std::cerr << "[" << e.kind << "] " << e.message << "\n";
     };
-  const tamp::PlanResult r = tamp::plan(lp, po);
-
+  const auto dir = std::filesystem::path(o.outDir);
+  auto writePlan = [&](const tamp::RefinedPlan& plan) {
+    if (!writeFileAtomically((dir / "plan.json").string(), tamp::refinedPlanJson(plan)) ||
+        !writeFileAtomically((dir / "plan.txt").string(), plan.symbolicPlan()))
+      std::cerr << "tasp plan: cannot write the plan into " << o.outDir << "\n";
+  };
   if (!o.outDir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(o.outDir, ec);
-    const std::string logPath = (std::filesystem::path(o.outDir) / "log.json").string();
+    // Every better plan is on disk as soon as it is found: an anytime run
+    // stopped hard (kill) keeps its best plan.
+    po.onPlan = writePlan;
+  }
+  const tamp::PlanResult r = tamp::plan(lp, po);
+
+  if (!o.outDir.empty()) {
+    const std::string logPath = (dir / "log.json").string();
     if (!writeFileAtomically(logPath, tamp::refinementLogJson(r.log)))
       std::cerr << "tasp plan: cannot write " << logPath << "\n";
-    if (r.plan) {
-      const auto dir = std::filesystem::path(o.outDir);
-      if (!writeFileAtomically((dir / "plan.json").string(), tamp::refinedPlanJson(*r.plan)) ||
-          !writeFileAtomically((dir / "plan.txt").string(), r.plan->symbolicPlan()))
-        std::cerr << "tasp plan: cannot write the plan into " << o.outDir << "\n";
-    }
   }
 
   const auto& t = r.log.timings;
@@ -99,6 +105,13 @@ int runPlan(const PlanCommandOptions& o, const StopToken& stop) {
             << r.log.taskPlans.size()
             << " task plans, learned:" << (learned.empty() ? " nothing" : learned) << "; " << timing
             << "; " << seconds(r.plan->duration) << " of motion\n";
+  if (!r.log.anytimeEnd.empty()) {
+    std::string sizes;
+    for (const auto& i : r.log.improvements)
+      sizes += (sizes.empty() ? "" : " -> ") + std::to_string(i.actions);
+    std::cerr << "tasp plan: anytime: " << r.log.improvements.size() << " plan(s), actions "
+              << sizes << "; stopped at " << r.log.anytimeEnd << "\n";
+  }
   if (o.check) {
     const tamp::CheckResult c = tamp::checkRefinedPlan(lp, *r.plan, r.plan->resolution);
     if (!c.valid) {

@@ -14,6 +14,7 @@ struct PlanCommandOptions {
   std::optional<std::uint64_t> seed;  // overrides planner.seed
   std::string outDir;                 // plan.json, log.json, plan.txt
   bool noFailureReasoning = false;
+  bool anytime = false;  // keep improving until the time limit (planner.anytime)
   bool check = true;     // re-verify the plan with the independent checker
   bool verbose = false;  // progress events on stderr
 };

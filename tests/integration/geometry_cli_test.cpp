@@ -243,6 +243,25 @@ TEST(PlanCli, SpotPlansPrintsTheIpcPlanAndWritesTheDocuments) {
   fs::remove_all(out);
 }
 
+TEST(PlanCli, AnytimeWritesTheBestPlanAndSaysWhyItStopped) {
+  const fs::path out = fs::temp_directory_path() / ("tasp-any-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const CliRun r =
+      run("plan " + (fs::path(TASP_PROJECTS) / "spot-erase-board" / "project.yaml").string() +
+          " --anytime --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("; cost = 13"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("anytime: 2 plan(s), actions 14 -> 13"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("independent check passed"), std::string::npos) << r.err;
+  const auto plan = nlohmann::json::parse(slurp(out / "plan.json"));
+  EXPECT_EQ(plan["actions"].size(), 13u);
+  const auto log = nlohmann::json::parse(slurp(out / "log.json"));
+  ASSERT_EQ(log["improvements"].size(), 2u);
+  EXPECT_EQ(log["improvements"][0]["actions"], 14);
+  EXPECT_TRUE(log.contains("anytime_end"));
+  fs::remove_all(out);
+}
+
 TEST(PlanCli, WithoutFailureReasoningExitsTwelveWithTheReason) {
   const CliRun r =
       run("plan " + (fs::path(TASP_PROJECTS) / "spot-erase-board" / "project.yaml").string() +

@@ -152,6 +152,55 @@ TEST(SpotEraseBoard, CancelledRunEndsPromptlyWithItsPartialLog) {
   EXPECT_EQ(refined.load(), 3);  // nothing refined after the stop
 }
 
+// Anytime: the first plan is the paper's 14 actions; the second pass starts
+// knowing (blocks d1 b1), picks the eraser before it goes through the door
+// and saves a GoTo; a third pass finds nothing shorter and ends the run.
+TEST(SpotEraseBoard, AnytimeImprovesOnThePapersPlanAndEndsWithTheBest) {
+  tasp::tamp::PlanOptions o = options();
+  o.anytime = true;
+  std::vector<std::size_t> reported;
+  o.onPlan = [&](const tasp::tamp::RefinedPlan& p) { reported.push_back(p.actions.size()); };
+  const auto r = tasp::tamp::plan(spot(), o);
+  ASSERT_EQ(r.status, tasp::tamp::PlanStatus::Solved) << r.reason;
+  ASSERT_TRUE(r.plan);
+  ASSERT_GE(r.log.improvements.size(), 2u);
+  EXPECT_EQ(r.log.improvements.front().actions, 14u);
+  EXPECT_EQ(r.log.improvements.front().pass, 1);
+  for (std::size_t i = 1; i < r.log.improvements.size(); ++i)
+    EXPECT_LT(r.log.improvements[i].actions, r.log.improvements[i - 1].actions);
+  EXPECT_EQ(r.plan->actions.size(), r.log.improvements.back().actions);
+  EXPECT_LT(r.plan->actions.size(), 14u);
+  ASSERT_EQ(reported.size(), r.log.improvements.size());
+  EXPECT_EQ(reported.back(), r.plan->actions.size());
+  // It ended because no shorter task plan exists, not on the clock.
+  EXPECT_NE(r.log.anytimeEnd.find("unsolvable"), std::string::npos) << r.log.anytimeEnd;
+  // The better plan is a real one: the checker replays it on the problem as
+  // written (without the carried fact) and every motion is collision-free.
+  const auto check = tasp::tamp::checkRefinedPlan(spot(), *r.plan, 0.02);
+  EXPECT_TRUE(check.valid) << (check.problems.empty() ? "" : check.problems.front());
+  const auto skills = skillsOf(*r.plan);
+  const auto pick = std::find(skills.begin(), skills.end(), "Pick");
+  const auto place = std::find(skills.begin(), skills.end(), "Place");
+  ASSERT_NE(pick, skills.end());
+  EXPECT_LT(pick, place);
+  for (const auto& t : r.log.taskPlans) EXPECT_GE(t.pass, 1);
+  EXPECT_NE(tasp::tamp::refinementLogJson(r.log).find("\"improvements\""), std::string::npos);
+}
+
+TEST(SpotEraseBoard, CancellingAnAnytimeRunKeepsTheBestPlanSoFar) {
+  tasp::StopSource stop;
+  tasp::tamp::PlanOptions o = options();
+  o.anytime = true;
+  o.budget = tasp::Budget().withToken(stop.token());
+  o.onPlan = [&](const tasp::tamp::RefinedPlan&) { stop.requestStop(); };
+  const auto r = tasp::tamp::plan(spot(), o);
+  ASSERT_EQ(r.status, tasp::tamp::PlanStatus::Solved) << r.reason;
+  ASSERT_TRUE(r.plan);
+  EXPECT_EQ(r.plan->actions.size(), 14u);
+  EXPECT_EQ(r.log.improvements.size(), 1u);
+  EXPECT_NE(r.log.anytimeEnd.find("cancelled"), std::string::npos) << r.log.anytimeEnd;
+}
+
 TEST(SpotEraseBoard, TimeLimitEndsTheRun) {
   tasp::tamp::PlanOptions o;
   o.budget = tasp::Budget::seconds(0.05);

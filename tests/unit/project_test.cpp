@@ -154,6 +154,7 @@ TEST(ProjectLoad, FixtureLoadsWithoutDiagnostics) {
   EXPECT_EQ(p.planner.motionTimeLimit, 1.5);
   EXPECT_EQ(p.planner.resolution, 0.01);
   EXPECT_TRUE(p.planner.failureReasoning);
+  EXPECT_FALSE(p.planner.anytime);  // off unless asked for
 
   ASSERT_EQ(p.objects.size(), 2u);
   const ObjectSpec* e1 = p.findObject("e1");
@@ -294,6 +295,7 @@ void expectSameProject(const Project& a, const Project& b) {
   EXPECT_EQ(a.planner.motionTimeLimit, b.planner.motionTimeLimit);
   EXPECT_EQ(a.planner.resolution, b.planner.resolution);
   EXPECT_EQ(a.planner.failureReasoning, b.planner.failureReasoning);
+  EXPECT_EQ(a.planner.anytime, b.planner.anytime);
   ASSERT_EQ(a.objects.size(), b.objects.size());
   for (std::size_t i = 0; i < a.objects.size(); ++i) {
     EXPECT_EQ(a.objects[i].name, b.objects[i].name);
@@ -389,6 +391,7 @@ TEST(ProjectWrite, RoundTripOfEdgeCases) {
   p.planner.seed = 18446744073709551615u;
   p.planner.timeLimit = 1e-3;
   p.planner.failureReasoning = false;
+  p.planner.anytime = true;
   p.obstructionPredicate = "on";
   p.objects.push_back({"e1", {}, {}, {}});  // neither grasps nor placements
   p.objects.erase(p.objects.begin());
@@ -481,7 +484,7 @@ TEST(ProjectDiagnostics, UnknownKeys) {
   expectError(r, 6, 11,
               "unknown key `time_limt` in planner; allowed keys: time_limit, seed, "
               "samples_per_action, max_replans, task_planner, motion_planner, motion_time_limit, "
-              "resolution, failure_reasoning");
+              "resolution, failure_reasoning, anytime");
   expectError(
       r, 11, 5,
       "unknown key `initiaton` in skill; allowed keys: name, action, class, parameters, "

@@ -43,10 +43,10 @@ constexpr double kLimitTolerance = 1e-9;
 
 constexpr std::array<std::string_view, 8> kTopKeys{
     "domain", "problem", "scene", "robot", "obstruction_predicate", "planner", "objects", "skills"};
-constexpr std::array<std::string_view, 9> kPlannerKeys{
-    "time_limit",        "seed",         "samples_per_action",
-    "max_replans",       "task_planner", "motion_planner",
-    "motion_time_limit", "resolution",   "failure_reasoning"};
+constexpr std::array<std::string_view, 10> kPlannerKeys{
+    "time_limit",        "seed",           "samples_per_action", "max_replans",
+    "task_planner",      "motion_planner", "motion_time_limit",  "resolution",
+    "failure_reasoning", "anytime"};
 constexpr std::array<std::string_view, 2> kObjectKeys{"grasps", "placements"};
 constexpr std::array<std::string_view, 12> kSkillKeys{
     "name",        "action",    "class", "parameters",         "initiation",
@@ -226,6 +226,8 @@ class ProjectLoader {
       if (auto d = r_.positive(*x)) ps.resolution = *d;
     if (const Value* x = f->get("failure_reasoning"))
       if (auto b = r_.boolean(*x)) ps.failureReasoning = *b;
+    if (const Value* x = f->get("anytime"))
+      if (auto b = r_.boolean(*x)) ps.anytime = *b;
   }
 
   // A non-empty list of poses; nullopt after reporting when it is not.

@@ -251,6 +251,7 @@ std::string writeProject(const Project& p) {
   out += "  motion_time_limit: " + number(ps.motionTimeLimit) + "\n";
   out += "  resolution: " + number(ps.resolution) + "\n";
   out += "  failure_reasoning: " + boolean(ps.failureReasoning) + "\n";
+  out += "  anytime: " + boolean(ps.anytime) + "\n";
   if (!p.objects.empty()) {
     out += "objects:\n";
     for (const ObjectSpec& o : p.objects) {

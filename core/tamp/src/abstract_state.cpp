@@ -64,7 +64,7 @@ std::optional<GroundStep> parseGroundStep(const std::string& text) {
 
 TaskPlanOutcome planFrom(const pddl::Domain& domain, const pddl::Problem& problem,
                          const AtomSet& state, const std::string& planner, const Budget& budget,
-                         const std::set<std::string>& forbidden) {
+                         const std::set<std::string>& forbidden, std::optional<int> lengthBound) {
   const auto t0 = std::chrono::steady_clock::now();
   TaskPlanOutcome out;
   auto finish = [&]() -> TaskPlanOutcome& {
@@ -103,16 +103,32 @@ TaskPlanOutcome planFrom(const pddl::Domain& domain, const pddl::Problem& proble
                        [&](const symbolic::Operator& op) { return forbidden.count(op.name) > 0; }),
         ops.end());
   }
-  const symbolic::Task& task = *g.task;
   symbolic::SearchOptions so;
   so.planner = planner;
   so.budget = budget;
+  if (lengthBound) {
+    if (*lengthBound <= 0) {
+      out.status = TaskPlanOutcome::Status::Unsolvable;
+      out.message = "no task plan can be shorter than the bound";
+      return finish();
+    }
+    // The bound counts actions: with action costs in the domain, count each
+    // action as 1 for this search (artificial operators stay free).
+    for (symbolic::Operator& op : g.task->ops)
+      if (!op.artificial) op.cost = 1;
+    g.task->unitCost = true;
+    so.costBound = *lengthBound;
+  }
+  const symbolic::Task& task = *g.task;
   symbolic::SearchResult r = symbolic::solve(task, so);
   switch (r.status) {
     case symbolic::SearchStatus::Solved: break;
     case symbolic::SearchStatus::Unsolvable:
       out.status = TaskPlanOutcome::Status::Unsolvable;
-      out.message = "no task plan reaches the goal from this state (search space exhausted)";
+      out.message = lengthBound ? "no task plan of fewer than " + std::to_string(*lengthBound) +
+                                      " actions reaches the goal from this state"
+                                : "no task plan reaches the goal from this state (search space "
+                                  "exhausted)";
       return finish();
     case symbolic::SearchStatus::TimeLimit:
     case symbolic::SearchStatus::MemoryLimit:

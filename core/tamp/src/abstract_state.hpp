@@ -35,10 +35,13 @@ std::string atomText(const pddl::Atom& atom);
 AtomSet initialState(const pddl::Problem& problem);
 
 // Plans from `state` to the problem's goal with a symbolic planner, without
-// the ground actions in `forbidden` ("(goto c1 b1 r1 r2)").
+// the ground actions in `forbidden` ("(goto c1 b1 r1 r2)"), and, with
+// `lengthBound`, only plans of fewer than that many actions (Unsolvable
+// when there is none: the search prunes every longer prefix).
 TaskPlanOutcome planFrom(const pddl::Domain& domain, const pddl::Problem& problem,
                          const AtomSet& state, const std::string& planner, const Budget& budget,
-                         const std::set<std::string>& forbidden = {});
+                         const std::set<std::string>& forbidden = {},
+                         std::optional<int> lengthBound = std::nullopt);
 
 // "(goto spot c1)" -> {"goto", {"spot", "c1"}}; nullopt when malformed.
 std::optional<GroundStep> parseGroundStep(const std::string& text);

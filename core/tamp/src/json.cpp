@@ -112,6 +112,7 @@ std::string refinementLogJson(const RefinementLog& log) {
   json tps = json::array();
   for (const auto& t : log.taskPlans)
     tps.push_back({{"index", t.index},
+                   {"pass", t.pass},
                    {"from_step", t.fromStep + 1},
                    {"actions", t.actions},
                    {"added_facts", t.addedFacts},
@@ -137,6 +138,15 @@ std::string refinementLogJson(const RefinementLog& log) {
                   {"fact", l.fact},
                   {"because", l.because}});
   j["learned"] = le;
+  json im = json::array();
+  for (const auto& i : log.improvements)
+    im.push_back({{"pass", i.pass},
+                  {"task_plan", i.taskPlan},
+                  {"actions", i.actions},
+                  {"duration", i.duration},
+                  {"seconds", i.seconds}});
+  j["improvements"] = im;
+  if (!log.anytimeEnd.empty()) j["anytime_end"] = log.anytimeEnd;
   return j.dump(1) + "\n";
 }
 

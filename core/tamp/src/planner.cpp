@@ -86,6 +86,49 @@ std::vector<std::string> worldChanges(const SceneState& a, const SceneState& b, 
 
 std::vector<std::string> sorted(const AtomSet& s) { return {s.begin(), s.end()}; }
 
+// Where `predicate` occurs in a formula: positively (+1), negatively (-1).
+void polarities(const pddl::Formula& f, const std::string& predicate, int sign, bool& positive) {
+  switch (f.kind) {
+    case pddl::FormulaKind::Atom:
+      if (f.atom.predicate.text == predicate && sign > 0) positive = true;
+      return;
+    case pddl::FormulaKind::Not: sign = -sign; break;
+    case pddl::FormulaKind::Imply:
+      if (!f.children.empty()) polarities(f.children[0], predicate, -sign, positive);
+      if (f.children.size() > 1) polarities(f.children[1], predicate, sign, positive);
+      return;
+    default: break;
+  }
+  for (const pddl::Formula& c : f.children) polarities(c, predicate, sign, positive);
+}
+
+bool conditionMentions(const pddl::Effect& e, const std::string& predicate) {
+  if (e.kind == pddl::EffectKind::When) {
+    bool pos = false, neg = false;
+    polarities(e.condition, predicate, 1, pos);
+    polarities(e.condition, predicate, -1, neg);
+    if (pos || neg) return true;
+  }
+  for (const pddl::Effect& c : e.children)
+    if (conditionMentions(c, predicate)) return true;
+  return false;
+}
+
+// True when facts of `predicate` only ever forbid: every precondition
+// (and the goal) mentions it under a negation and no conditional effect tests it. Then a
+// state with an extra such fact allows a subset of the actions, with the
+// same effects, so a plan valid with the extra fact is valid without it.
+bool onlyForbids(const pddl::Domain& d, const pddl::Problem& p, const std::string& predicate) {
+  for (const pddl::ActionDecl& a : d.actions) {
+    bool positive = false;
+    polarities(a.precondition, predicate, 1, positive);
+    if (positive || conditionMentions(a.effect, predicate)) return false;
+  }
+  bool positive = false;
+  polarities(p.goal, predicate, 1, positive);
+  return !positive;
+}
+
 // One run of the loop.
 class Loop {
  public:
@@ -99,6 +142,8 @@ class Loop {
         options_(options) {
     seed_ = options.seed.value_or(project_.planner.seed);
     reasoning_ = options.failureReasoning.value_or(project_.planner.failureReasoning);
+    anytime_ = options.anytime.value_or(project_.planner.anytime);
+    carryLearned_ = onlyForbids(domain_, problem_, project_.obstructionPredicate);
     const double limit = options.timeLimit.value_or(project_.planner.timeLimit);
     budget_ = limit > 0 ? options.budget.capped(limit) : options.budget;
   }
@@ -106,6 +151,14 @@ class Loop {
   PlanResult run();
 
  private:
+  // One pass of the loop from the initial state; with `lengthBound`, only
+  // plans of fewer actions.
+  struct Pass {
+    PlanStatus status = PlanStatus::Failed;
+    std::string reason;
+    std::optional<RefinedPlan> plan;
+  };
+  Pass runPass(std::optional<int> lengthBound);
   struct Learn {
     int step = 0;  // index into the task plan being refined
     std::vector<std::string> facts;
@@ -147,8 +200,17 @@ class Loop {
   Budget budget_;
   std::uint64_t seed_ = 1;
   bool reasoning_ = true;
+  bool anytime_ = false;
+  bool carryLearned_ = false;
   int robot_ = -1;
-  int taskPlanIndex_ = 0;
+  int pass_ = 0;
+  int taskPlanIndex_ = 0;  // across passes
+  // Obstruction facts learned in earlier passes. Later passes start knowing
+  // them, so their task plans avoid the obstruction from the first action
+  // (Spot picks the eraser before opening the door). Only when the domain
+  // uses the predicate to forbid (onlyForbids): a carried fact that does not
+  // hold yet can then only make a task plan more cautious, never invalid.
+  std::vector<std::string> carried_;
   RefinementLog log_;
   std::vector<AtomSet> states_;          // abstract states along the task plan being refined
   std::vector<std::string> learnedAll_;  // every fact learned in this run
@@ -400,24 +462,63 @@ PlanResult Loop::run() {
     return finish(PlanStatus::InputError, "robot '" + project_.robot + "' is not in the scene");
   robot_ = *sr;
 
+  std::optional<int> bound;
+  for (pass_ = 1;; ++pass_) {
+    Pass p = runPass(bound);
+    if (p.plan) {
+      const std::size_t n = p.plan->actions.size();
+      log_.improvements.push_back({pass_, taskPlanIndex_, n, p.plan->duration, now() - t0});
+      progress("tamp.improved",
+               "pass " + std::to_string(pass_) + ": refined plan with " + std::to_string(n) +
+                   " actions, " + fmt(p.plan->duration) + " s of motion",
+               {{"pass", pass_}, {"actions", static_cast<double>(n)}});
+      if (options_.onPlan) options_.onPlan(*p.plan);
+      if (carryLearned_)
+        for (const std::string& f : p.plan->learnedFacts)
+          if (std::find(carried_.begin(), carried_.end(), f) == carried_.end())
+            carried_.push_back(f);
+      result.plan = std::move(p.plan);
+      if (!anytime_) return finish(PlanStatus::Solved, "");
+      bound = static_cast<int>(n);
+      continue;
+    }
+    if (!result.plan) return finish(p.status, p.reason);
+    // Anytime with a plan in hand: whatever ended this pass ends the search.
+    log_.anytimeEnd = "pass " + std::to_string(pass_) + " (fewer than " + std::to_string(*bound) +
+                      " actions): " + toString(p.status) + ": " + p.reason;
+    progress("tamp.anytime-end", log_.anytimeEnd);
+    return finish(PlanStatus::Solved, "");
+  }
+}
+
+Loop::Pass Loop::runPass(std::optional<int> lengthBound) {
+  auto finish = [&](PlanStatus status, std::string reason) -> Pass {
+    return Pass{status, std::move(reason), std::nullopt};
+  };
+  learnedAll_.clear();  // facts are learned afresh in every pass
+
   AtomSet abstract = detail::initialState(problem_);
+  for (const std::string& f : carried_) abstract.insert(f);
   SceneState world(lp_.scene);
   std::vector<RefinedAction> prefix;
-  std::vector<std::string> learnedAll;
-  std::vector<std::string> justLearned;
+  std::vector<std::string> learnedAll = carried_;
+  std::vector<std::string> justLearned = carried_;
   std::set<std::string> forbidden;  // ground actions no refinement found, from this step
   std::string firstFailure;
   const int maxPlans = std::max(1, project_.planner.maxReplans);
-  for (taskPlanIndex_ = 1; taskPlanIndex_ <= maxPlans; ++taskPlanIndex_) {
+  for (int planInPass = 1; planInPass <= maxPlans; ++planInPass) {
+    ++taskPlanIndex_;
     if (auto s = stopped(); s != StopReason::None)
       return finish(s == StopReason::Cancelled ? PlanStatus::Cancelled : PlanStatus::TimeLimit,
                     s == StopReason::Cancelled ? "cancelled" : "time limit reached");
     const int offset = static_cast<int>(prefix.size());
-    detail::TaskPlanOutcome tp = detail::planFrom(domain_, problem_, abstract,
-                                                  project_.planner.taskPlanner, budget_, forbidden);
+    detail::TaskPlanOutcome tp = detail::planFrom(
+        domain_, problem_, abstract, project_.planner.taskPlanner, budget_, forbidden,
+        lengthBound ? std::optional<int>(*lengthBound - offset) : std::nullopt);
     log_.timings.taskPlanning += tp.seconds;
     TaskPlanRecord rec;
     rec.index = taskPlanIndex_;
+    rec.pass = pass_;
     rec.fromStep = offset;
     rec.addedFacts = justLearned;
     rec.seconds = tp.seconds;
@@ -482,10 +583,9 @@ PlanResult Loop::run() {
           a.end = t;
         }
         plan.duration = t;
-        result.plan = std::move(plan);
         progress("tamp.solved",
-                 "refined plan with " + std::to_string(result.plan->actions.size()) + " actions");
-        return finish(PlanStatus::Solved, "");
+                 "refined plan with " + std::to_string(plan.actions.size()) + " actions");
+        return Pass{PlanStatus::Solved, "", std::move(plan)};
       }
       case RefineOutcome::Kind::Learned: {
         const int at = offset + ro.learn.step;
@@ -516,7 +616,7 @@ PlanResult Loop::run() {
         stored.outcome = "failed: " + ro.reason;
         if (firstFailure.empty()) firstFailure = ro.reason;
         if (ro.failedAction.empty() || forbidden.count(ro.failedAction) ||
-            static_cast<int>(forbidden.size()) >= kMaxFallbackPlans || taskPlanIndex_ == maxPlans)
+            static_cast<int>(forbidden.size()) >= kMaxFallbackPlans || planInPass == maxPlans)
           return finish(PlanStatus::Failed,
                         firstFailure + (reasoning_ ? "" : " (failure reasoning is off)"));
         forbidden.insert(ro.failedAction);

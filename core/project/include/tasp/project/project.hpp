@@ -41,6 +41,9 @@ struct PlannerSettings {
   double motionTimeLimit = 2.0;  // seconds per head/tail motion plan
   double resolution = 0.02;      // collision-check resolution of trajectories
   bool failureReasoning = true;
+  // Anytime: after the first refined plan, keep looking for refined plans
+  // with fewer actions until none exists or the time limit is reached.
+  bool anytime = false;
 };
 
 struct Project {

@@ -18,9 +18,15 @@
 //      outside the envelope, a wall in the way) drive backtracking only.
 //   4. Stop on a refined plan, an unsolvable abstract state, the budget or
 //      cancellation. Every attempt is logged.
+//   5. Anytime (opt-in): after a refined plan of n actions, run the loop
+//      again from the start with task plans bounded to fewer than n actions
+//      (each pass learns afresh: its facts belong to its own task plans).
+//      Every better plan is reported; the run ends with the best one when a
+//      pass finds none, the time limit is reached or the run is cancelled.
 //
 // Deterministic for a given seed: samples draw from generators seeded from
 // (seed, task plan, step, sample), and the symbolic search is deterministic.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -67,6 +73,7 @@ struct RefinedPlan {
 
 struct TaskPlanRecord {
   int index = 0;     // 1-based
+  int pass = 1;      // anytime pass (1 = the first)
   int fromStep = 0;  // the step it was planned from (0 = the initial state)
   std::vector<std::string> actions;
   std::vector<std::string> addedFacts;  // facts learned just before it was planned
@@ -91,6 +98,15 @@ struct LearnedFact {
   std::string because;  // the failed check and contacts it explains
 };
 
+// A refined plan better than every one before it (anytime).
+struct Improvement {
+  int pass = 1;
+  int taskPlan = 0;
+  std::size_t actions = 0;
+  double duration = 0;  // seconds of motion
+  double seconds = 0;   // when it was found, since the start of the run
+};
+
 struct Timings {
   double total = 0, taskPlanning = 0, refinement = 0, explanation = 0;
 };
@@ -99,6 +115,8 @@ struct RefinementLog {
   std::vector<TaskPlanRecord> taskPlans;
   std::vector<LogAttempt> attempts;
   std::vector<LearnedFact> learned;
+  std::vector<Improvement> improvements;  // every refined plan, best last
+  std::string anytimeEnd;                 // why the anytime search stopped ("" when off)
   Timings timings;
   std::uint64_t seed = 0;
 };
@@ -106,6 +124,8 @@ struct RefinementLog {
 enum class PlanStatus { Solved, Unsolvable, TimeLimit, Cancelled, InputError, Failed };
 const char* toString(PlanStatus status);
 
+// With anytime on, a run that found a plan is Solved whatever ended it
+// (log.anytimeEnd says what); the plan is the best one found.
 struct PlanResult {
   PlanStatus status = PlanStatus::Failed;
   std::string reason;  // why there is no plan (or "" when solved)
@@ -119,6 +139,10 @@ struct PlanOptions {
   ProgressSink progress;
   std::optional<std::uint64_t> seed;     // overrides the project's
   std::optional<bool> failureReasoning;  // overrides the project's
+  std::optional<bool> anytime;           // overrides the project's
+  // Called with every refined plan better than the ones before (the first
+  // plan included), on the planning thread.
+  std::function<void(const RefinedPlan&)> onPlan;
 };
 
 // Runs the TASP loop on a loaded project (LoadedProject::ok() must hold).
