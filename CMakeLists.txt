@@ -12,6 +12,7 @@ option(TASP_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(TASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TASP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TASP_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(TASP_BUILD_STUDIO "Build the Qt 6 studio (widgets/, app/studio) and its GUI tests" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -51,6 +52,9 @@ if(TASP_BUILD_FUZZERS)
 endif()
 
 add_subdirectory(core)
+if(TASP_BUILD_STUDIO)
+  add_subdirectory(widgets)
+endif()
 add_subdirectory(app)
 
 if(TASP_BUILD_TESTS)

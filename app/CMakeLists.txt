@@ -1,2 +1,5 @@
 add_subdirectory(cli)
 add_subdirectory(skills)
+if(TASP_BUILD_STUDIO)
+  add_subdirectory(studio)
+endif()

@@ -4,6 +4,9 @@ include(GoogleTest)
 add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(benchmarks)
+if(TASP_BUILD_STUDIO)
+  add_subdirectory(studio)
+endif()
 
 # The module dependency check itself: a clean fixture passes, a fixture with
 # a backward include and a Qt include fails naming both.

@@ -14,6 +14,7 @@
 #include "tasp/motion/motion.hpp"
 #include "tasp/project/project.hpp"
 #include "tasp/scene/mesh.hpp"
+#include "tasp/tamp/playback.hpp"
 #include "tasp/tamp/tamp.hpp"
 
 namespace {
@@ -303,6 +304,59 @@ const tasp::tamp::RefinedPlan& spotPlan() {
     return *r.plan;
   }();
   return plan;
+}
+
+// Playback: the world at a time on the timeline, as the studio scrubs it.
+TEST(Playback, WorldAtFollowsThePlanFromStartToEnd) {
+  const auto& plan = spotPlan();
+  const auto& sc = *plan.scene;
+  const int spotIndex = *sc.findRobot("spot");
+  const int door = *sc.findRobot("d1");
+  const auto start = tasp::tamp::worldAt(plan, 0);
+  ASSERT_TRUE(start);
+  const tasp::scene::SceneState initial(plan.scene);
+  EXPECT_NEAR(tasp::skills::basePoseOf(*start, spotIndex).x,
+              tasp::skills::basePoseOf(initial, spotIndex).x, 1e-9);
+  // Times before 0 and after the end are clamped, not errors.
+  EXPECT_EQ(tasp::tamp::locate(plan, -5).action, 0);
+  EXPECT_EQ(tasp::tamp::locate(plan, plan.duration + 5).action,
+            static_cast<int>(plan.actions.size()) - 1);
+  // Halfway through the first GoTo's base segment Spot is between its ends.
+  const auto& go = plan.actions[0];
+  ASSERT_EQ(go.skill, "GoTo");
+  const auto& seg = go.segments.front();
+  ASSERT_TRUE(seg.base);
+  const auto& w0 = seg.trajectory.waypoints.front();
+  const auto& w1 = seg.trajectory.waypoints.back();
+  const auto mid = tasp::tamp::worldAt(plan, go.start + seg.trajectory.duration() / 2);
+  ASSERT_TRUE(mid);
+  const auto p = tasp::skills::basePoseOf(*mid, spotIndex);
+  const double total = std::hypot(w1[0] - w0[0], w1[1] - w0[1]);
+  ASSERT_GT(total, 0.1);
+  EXPECT_GT(std::hypot(p.x - w0[0], p.y - w0[1]), 0.05 * total);
+  EXPECT_GT(std::hypot(p.x - w1[0], p.y - w1[1]), 0.05 * total);
+  // The door opens during OpenDoor and is open right after it.
+  const auto open = std::find_if(plan.actions.begin(), plan.actions.end(),
+                                 [](const auto& a) { return a.skill == "OpenDoor"; });
+  ASSERT_NE(open, plan.actions.end());
+  const auto after = tasp::tamp::worldAt(plan, open->end);
+  ASSERT_TRUE(after);
+  EXPECT_NEAR(after->configuration(door)[0], 2.7, 1e-6);
+  const auto before = tasp::tamp::worldAt(plan, open->start);
+  ASSERT_TRUE(before);
+  EXPECT_NEAR(before->configuration(door)[0], 0.0, 1e-6);
+  // At the end Spot is at the board, the eraser in its hand.
+  const auto end = tasp::tamp::worldAt(plan, plan.duration);
+  ASSERT_TRUE(end);
+  const int eraser = *sc.findObject("e1");
+  EXPECT_TRUE(end->attachment(eraser).has_value());
+  // locate walks forward with time.
+  int last = 0;
+  for (double t = 0; t <= plan.duration; t += plan.duration / 200) {
+    const auto c = tasp::tamp::locate(plan, t);
+    EXPECT_GE(c.action, last);
+    last = c.action;
+  }
 }
 
 TEST(Execute, NominalBlackBoxesPlayThePlanAsPlanned) {

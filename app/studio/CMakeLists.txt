@@ -1,0 +1,12 @@
+# tasp-studio: the desktop application (widgets/ assembled into a window).
+# The window is a library so the GUI tests drive the very window users get.
+file(GLOB TASP_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+list(FILTER TASP_STUDIO_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(tasp_studio_window STATIC ${TASP_STUDIO_SOURCES})
+set_target_properties(tasp_studio_window PROPERTIES AUTOMOC ON)
+target_include_directories(tasp_studio_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tasp_studio_window PUBLIC tasp::widgets PRIVATE tasp_build_flags)
+target_compile_definitions(tasp_studio_window PRIVATE QT_NO_KEYWORDS)
+add_executable(tasp-studio main.cpp)
+target_link_libraries(tasp-studio PRIVATE tasp_studio_window tasp_build_flags)
