@@ -12,12 +12,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <random>
 #include <sstream>
 #include <string>
 #include <string_view>
 
+#include "tasp/project/planner_options.hpp"
 #include "tasp/project/project.hpp"
 #include "tasp/scene/robot.hpp"
 #include "tasp/scene/scene_file.hpp"
@@ -1032,3 +1034,49 @@ TEST(ProjectYaml, QuestionMarksInFlowCollections) {
 }
 
 }  // namespace
+
+// The planner settings as data (the studio's settings form): every option
+// set through the table survives writing and loading the project, and
+// values the form must refuse are refused with the key named.
+TEST(PlannerOptions, EveryOptionRoundTripsThroughTheProjectFile) {
+  LoadedProject lp = loadText(readFile(kMiniProject));
+  ASSERT_TRUE(lp.project);
+  const std::map<std::string, std::string> values{
+      {"time_limit", "12.5"},         {"seed", "77"},
+      {"samples_per_action", "3"},    {"max_replans", "4"},
+      {"task_planner", "eager-gbfs"}, {"motion_planner", "rrtstar"},
+      {"motion_time_limit", "0.75"},  {"resolution", "0.005"},
+      {"failure_reasoning", "false"}, {"anytime", "true"}};
+  ASSERT_EQ(tasp::project::plannerOptions().size(), values.size());
+  tasp::project::Project p = *lp.project;
+  for (const auto& o : tasp::project::plannerOptions()) {
+    SCOPED_TRACE(o.key);
+    ASSERT_TRUE(values.count(o.key));
+    EXPECT_FALSE(o.label.empty());
+    EXPECT_FALSE(o.help.empty());
+    EXPECT_NE(tasp::project::optionValue(p.planner, o.key), values.at(o.key));
+    const auto err = tasp::project::setOptionValue(p.planner, o.key, values.at(o.key));
+    EXPECT_FALSE(err) << *err;
+  }
+  LoadedProject again = loadText(writeProject(p));
+  ASSERT_TRUE(again.project) << again.diagnostics.formatAll();
+  for (const auto& [key, value] : values)
+    EXPECT_EQ(tasp::project::optionValue(again.project->planner, key), value) << key;
+}
+
+TEST(PlannerOptions, RefusesValuesTheProjectFileWouldRefuse) {
+  tasp::project::PlannerSettings s;
+  const auto before = s.timeLimit;
+  auto e = tasp::project::setOptionValue(s, "time_limit", "0");
+  ASSERT_TRUE(e);
+  EXPECT_NE(e->find("time_limit"), std::string::npos) << *e;
+  EXPECT_EQ(s.timeLimit, before);
+  EXPECT_TRUE(tasp::project::setOptionValue(s, "samples_per_action", "2.5"));
+  EXPECT_TRUE(tasp::project::setOptionValue(s, "seed", "-1"));
+  EXPECT_TRUE(tasp::project::setOptionValue(s, "anytime", "maybe"));
+  EXPECT_TRUE(tasp::project::setOptionValue(s, "resolution", "abc"));
+  EXPECT_TRUE(tasp::project::setOptionValue(s, "task_planner", ""));
+  const auto unknown = tasp::project::setOptionValue(s, "time_limt", "1");
+  ASSERT_TRUE(unknown);
+  EXPECT_NE(unknown->find("unknown planner setting"), std::string::npos);
+}
