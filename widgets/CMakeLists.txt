@@ -24,5 +24,5 @@ target_link_libraries(tasp_widgets
   PUBLIC Qt6::Widgets Qt6::OpenGLWidgets tasp::tamp tasp::project tasp::pddl tasp::scene
   PRIVATE tasp_build_flags Qt6::OpenGL Qt6::PrintSupport ${QSCINTILLA_LIBRARY}
           ${OPENSCENEGRAPH_LIBRARIES})
-# OSG's and QScintilla's headers are not -Wold-style-cast / -Wshadow clean.
-target_compile_definitions(tasp_widgets PRIVATE QT_NO_KEYWORDS)
+# No QT_NO_KEYWORDS: QScintilla's headers use `signals:` and `slots:`. Our
+# own code writes Q_SIGNALS / Q_SLOTS / Q_EMIT all the same.

@@ -1,11 +1,110 @@
-// tasp-studio: see main_window.hpp.
+// tasp-studio: the desktop application (main_window.hpp).
+//
+//   tasp-studio [PROJECT]
+//   tasp-studio PROJECT --plan [--time T | --action K] --screenshot F.png [--size WxH]
+//
+// The second form is for documentation images and tests: it opens the
+// project, plans (with --plan), scrubs to time T or the start of action K
+// (1-based), writes a screenshot of the window (or of the 3D view alone with
+// --view-only) and exits: 0 when written, 12 when planning found no plan,
+// 31 for a project with errors, 40 when the image cannot be written.
 #include <QApplication>
+#include <QCommandLineParser>
+#include <QEventLoop>
+#include <QTimer>
+#include <cstdio>
 
 #include "main_window.hpp"
+#include "tasp/widgets/scene_view.hpp"
+#include "tasp/widgets/timeline.hpp"
+
+namespace {
+
+constexpr int kNoPlan = 12;
+constexpr int kInputError = 31;
+constexpr int kCannotWrite = 40;
+
+int fail(int code, const QString& message) {
+  std::fprintf(stderr, "tasp-studio: %s\n", message.toLocal8Bit().constData());
+  return code;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
+  QApplication::setApplicationName("tasp-studio");
+  QApplication::setOrganizationName("tasp");
+  QApplication::setApplicationVersion(TASP_VERSION);
+
+  QCommandLineParser cli;
+  cli.setApplicationDescription("TASP Studio: author, run and scrub TASP plans.");
+  cli.addHelpOption();
+  cli.addVersionOption();
+  cli.addPositionalArgument("project", "Project file to open (project.yaml)", "[PROJECT]");
+  QCommandLineOption planOpt("plan", "Run the planner once the project is open.");
+  QCommandLineOption timeOpt("time", "Scrub to this time (seconds) of the plan.", "T");
+  QCommandLineOption actionOpt("action", "Scrub to the start of action K (1-based).", "K");
+  QCommandLineOption shotOpt("screenshot", "Write a PNG screenshot and exit.", "F.png");
+  QCommandLineOption sizeOpt("size", "Window size for the screenshot.", "WxH", "1280x800");
+  QCommandLineOption viewOnlyOpt("view-only", "Screenshot the 3D view alone.");
+  QCommandLineOption darkOpt("dark", "Use the dark theme.");
+  cli.addOptions({planOpt, timeOpt, actionOpt, shotOpt, sizeOpt, viewOnlyOpt, darkOpt});
+  cli.process(app);
+
+  const QStringList args = cli.positionalArguments();
+  const bool scripted = cli.isSet(shotOpt);
+  if (scripted && args.isEmpty()) return fail(kInputError, "--screenshot needs a PROJECT");
+
   tasp::studio::MainWindow w;
+  if (cli.isSet(darkOpt)) w.setDarkTheme(true);
+  if (scripted) {
+    const QStringList wh = cli.value(sizeOpt).split('x');
+    bool okW = false, okH = false;
+    const int width = wh.value(0).toInt(&okW), height = wh.value(1).toInt(&okH);
+    if (wh.size() != 2 || !okW || !okH || width < 200 || height < 200 || width > 8000 ||
+        height > 8000)
+      return fail(kInputError,
+                  "--size must be WxH with both in [200, 8000], got " + cli.value(sizeOpt));
+    w.resize(width, height);
+  }
   w.show();
-  return QApplication::exec();
+  if (!args.isEmpty() && !w.openProject(args.first()))
+    return scripted ? fail(kInputError, "cannot open " + args.first()) : QApplication::exec();
+  if (!scripted) {
+    if (cli.isSet(planOpt)) QTimer::singleShot(0, &w, [&w] { w.run(); });
+    return QApplication::exec();
+  }
+
+  // Scripted: plan, scrub, shoot, exit.
+  if (cli.isSet(planOpt)) {
+    if (!w.loaded() || !w.loaded()->ok())
+      return fail(kInputError, "the project has errors:\n" + w.problemLines().join("\n"));
+    QEventLoop loop;
+    bool solved = false;
+    QObject::connect(&w, &tasp::studio::MainWindow::runFinished, &loop, [&](bool s) {
+      solved = s;
+      loop.quit();
+    });
+    if (!w.run()) return fail(kInputError, "the planner did not start");
+    loop.exec();
+    if (!solved) return fail(kNoPlan, "no plan; see the refinement log");
+    if (cli.isSet(actionOpt))
+      w.timeline()->setAction(cli.value(actionOpt).toInt() - 1);
+    else if (cli.isSet(timeOpt))
+      w.timeline()->setTime(cli.value(timeOpt).toDouble());
+  }
+  // Let layouts settle and the 3D view draw a frame at its final size.
+  for (int i = 0; i < 5; ++i) {
+    QApplication::processEvents();
+    QEventLoop wait;
+    QTimer::singleShot(20, &wait, &QEventLoop::quit);
+    wait.exec();
+  }
+  const QImage image = cli.isSet(viewOnlyOpt) ? w.sceneView()->grab() : w.grab().toImage();
+  const QString out = cli.value(shotOpt);
+  if (image.isNull() || !image.save(out, "PNG")) return fail(kCannotWrite, "cannot write " + out);
+  std::fprintf(stderr, "tasp-studio: wrote %s (%dx%d)\n", out.toLocal8Bit().constData(),
+               image.width(), image.height());
+  return 0;
 }

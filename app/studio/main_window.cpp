@@ -1,7 +1,1007 @@
+// See main_window.hpp.
 #include "main_window.hpp"
+
+#include <Qsci/qscilexeryaml.h>
+#include <Qsci/qsciscintilla.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDateTime>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QSettings>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QStyleFactory>
+#include <QTabWidget>
+#include <QTextBrowser>
+#include <QTimer>
+#include <QToolBar>
+#include <QTreeWidget>
+#include <QUndoCommand>
+#include <QUndoStack>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "tasp/motion/motion.hpp"
+#include "tasp/project/planner_options.hpp"
+#include "tasp/skills/envelope.hpp"
+#include "tasp/symbolic/search.hpp"
+#include "tasp/tamp/playback.hpp"
+#include "tasp/widgets/pddl_editor.hpp"
+#include "tasp/widgets/plan_panels.hpp"
+#include "tasp/widgets/scene_view.hpp"
+#include "tasp/widgets/timeline.hpp"
 
 namespace tasp::studio {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {}
+namespace {
+
+constexpr int kMaxRecent = 8;
+constexpr int kAutosaveMs = 30000;
+
+QString absolute(const QString& p) { return QFileInfo(p).absoluteFilePath(); }
+
+// Where the autosaved copy of a document lives: next to it, hidden.
+QString autosavePath(const QString& file) {
+  const QFileInfo fi(file);
+  return fi.absolutePath() + "/." + fi.fileName() + ".tasp-autosave";
+}
+
+QString readAll(const QString& path, bool* ok = nullptr) {
+  QFile f(path);
+  const bool opened = f.open(QIODevice::ReadOnly);
+  if (ok) *ok = opened;
+  return opened ? QString::fromUtf8(f.readAll()) : QString();
+}
+
+bool writeAll(const QString& path, const QString& text) {
+  QSaveFile f(path);  // atomic: a crash while saving never leaves half a file
+  if (!f.open(QIODevice::WriteOnly)) return false;
+  f.write(text.toUtf8());
+  return f.commit();
+}
+
+QString severityName(Severity s) {
+  switch (s) {
+    case Severity::Error: return "error";
+    case Severity::Warning: return "warning";
+    case Severity::Note: return "note";
+  }
+  return "error";
+}
+
+// One planner setting changed in the form.
+class SettingCommand : public QUndoCommand {
+ public:
+  SettingCommand(project::PlannerSettings& s, std::string key, std::string before,
+                 std::string after, std::function<void()> refresh)
+      : s_(s),
+        key_(std::move(key)),
+        before_(std::move(before)),
+        after_(std::move(after)),
+        refresh_(std::move(refresh)) {
+    setText(QString::fromStdString("set " + key_ + " to " + after_));
+  }
+  void undo() override {
+    project::setOptionValue(s_, key_, before_);
+    refresh_();
+  }
+  void redo() override {
+    project::setOptionValue(s_, key_, after_);
+    refresh_();
+  }
+
+ private:
+  project::PlannerSettings& s_;
+  std::string key_, before_, after_;
+  std::function<void()> refresh_;
+};
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setObjectName("TaspStudio");
+  setWindowTitle("TASP Studio");
+  resize(1400, 900);
+  runner_ = new widgets::PlanRunner(this);
+  settingsUndo_ = new QUndoStack(this);
+  buildPanels();
+  buildActions();
+  connect(runner_, &widgets::PlanRunner::progressChanged, this, &MainWindow::onProgress);
+  connect(runner_, &widgets::PlanRunner::finished, this, &MainWindow::onRunFinished);
+  connect(
+      runner_, &widgets::PlanRunner::message, this,
+      [this](const QString& kind, const QString& text) { appendLog("[" + kind + "] " + text); });
+  auto* autosaveTimer = new QTimer(this);
+  autosaveTimer->setInterval(kAutosaveMs);
+  connect(autosaveTimer, &QTimer::timeout, this, &MainWindow::autosave);
+  autosaveTimer->start();
+
+  QSettings st;
+  restoreGeometry(st.value("window/geometry").toByteArray());
+  restoreState(st.value("window/state").toByteArray());
+  setDarkTheme(st.value("window/dark", false).toBool());
+  rebuildRecentMenu();
+  updateTitle();
+}
+
+MainWindow::~MainWindow() = default;
+
+QDockWidget* MainWindow::dock(const QString& title, const QString& objectName, QWidget* w,
+                              Qt::DockWidgetArea area) {
+  auto* d = new QDockWidget(title, this);
+  d->setObjectName(objectName);  // saveState() keys on it
+  d->setWidget(w);
+  addDockWidget(area, d);
+  return d;
+}
+
+void MainWindow::buildPanels() {
+  view_ = new widgets::SceneView(this);
+  view_->setMinimumSize(320, 240);
+  setCentralWidget(view_);
+  connect(view_, &widgets::SceneView::picked, this, [this](const QString& name) {
+    view_->setHighlighted(name.isEmpty() ? std::vector<std::string>{}
+                                         : std::vector<std::string>{name.toStdString()});
+    statusBar()->showMessage(name.isEmpty() ? tr("Nothing there") : tr("Picked %1").arg(name),
+                             4000);
+  });
+
+  tabs_ = new QTabWidget(this);
+  tabs_->setDocumentMode(true);
+  tabs_->setMovable(true);
+  projectTree_ = new QTreeWidget(this);
+  projectTree_->setHeaderLabels({tr("Project")});
+  connect(projectTree_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) {
+    const QString file = item->data(0, Qt::UserRole).toString();
+    if (!file.isEmpty()) {
+      if (auto* e = openEditor(file)) tabs_->setCurrentWidget(e);
+      return;
+    }
+    const QString part = item->data(0, Qt::UserRole + 1).toString();
+    if (!part.isEmpty()) view_->setHighlighted({part.toStdString()});
+  });
+  connect(projectTree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
+    if (!item) return;
+    const QString part = item->data(0, Qt::UserRole + 1).toString();
+    if (!part.isEmpty()) view_->setHighlighted({part.toStdString()});
+  });
+
+  settingsPanel_ = new QWidget(this);
+  auto* sv = new QVBoxLayout(settingsPanel_);
+  settingsForm_ = new QFormLayout;
+  sv->addLayout(settingsForm_);
+  auto* runRow = new QHBoxLayout;
+  auto* runButton = new QPushButton(tr("Run (F5)"), settingsPanel_);
+  auto* cancelButton = new QPushButton(tr("Cancel (Shift+F5)"), settingsPanel_);
+  runButton->setObjectName("runButton");
+  cancelButton->setObjectName("cancelButton");
+  connect(runButton, &QPushButton::clicked, this, [this] { run(); });
+  connect(cancelButton, &QPushButton::clicked, this, &MainWindow::cancelRun);
+  runRow->addWidget(runButton);
+  runRow->addWidget(cancelButton);
+  sv->addLayout(runRow);
+  sv->addStretch(1);
+  buildSettingsForm();
+
+  timeline_ = new widgets::Timeline(this);
+  connect(timeline_, &widgets::Timeline::timeChanged, this, &MainWindow::onTime);
+  inspector_ = new widgets::StateInspector(this);
+  connect(timeline_, &widgets::Timeline::actionChanged, inspector_,
+          &widgets::StateInspector::setAction);
+
+  auto* refinementPanel = new QSplitter(Qt::Vertical, this);
+  refinements_ = new widgets::RefinementTree(refinementPanel);
+  attemptDetails_ = new QTextBrowser(refinementPanel);
+  attemptDetails_->setOpenLinks(false);
+  connect(attemptDetails_, &QTextBrowser::anchorClicked, this, [this](const QUrl& url) {
+    // tasp-source:FILE#LINE:COL
+    const QString frag = url.fragment();
+    jumpTo(url.path(), frag.section(':', 0, 0).toInt(), frag.section(':', 1, 1).toInt());
+  });
+  connect(refinements_, &widgets::RefinementTree::attemptSelected, this, &MainWindow::showAttempt);
+
+  problems_ = new QTreeWidget(this);
+  problems_->setHeaderLabels({tr("Severity"), tr("Where"), tr("Message")});
+  problems_->setRootIsDecorated(false);
+  problems_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  connect(problems_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) {
+    jumpTo(item->data(0, Qt::UserRole).toString(), item->data(1, Qt::UserRole).toInt(),
+           item->data(2, Qt::UserRole).toInt());
+  });
+  log_ = new QPlainTextEdit(this);
+  log_->setReadOnly(true);
+  log_->setMaximumBlockCount(20000);
+
+  auto* dProject = dock(tr("Project"), "dock.project", projectTree_, Qt::LeftDockWidgetArea);
+  auto* dSettings = dock(tr("Planner"), "dock.planner", settingsPanel_, Qt::LeftDockWidgetArea);
+  auto* dEditors = dock(tr("Editors"), "dock.editors", tabs_, Qt::RightDockWidgetArea);
+  auto* dInspector = dock(tr("State"), "dock.state", inspector_, Qt::RightDockWidgetArea);
+  auto* dTimeline = dock(tr("Timeline"), "dock.timeline", timeline_, Qt::BottomDockWidgetArea);
+  auto* dRefine =
+      dock(tr("Refinement"), "dock.refinement", refinementPanel, Qt::BottomDockWidgetArea);
+  auto* dProblems = dock(tr("Problems"), "dock.problems", problems_, Qt::BottomDockWidgetArea);
+  auto* dLog = dock(tr("Log"), "dock.log", log_, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(dProject, dSettings);
+  dProject->raise();
+  tabifyDockWidget(dEditors, dInspector);
+  dEditors->raise();
+  tabifyDockWidget(dRefine, dProblems);
+  tabifyDockWidget(dProblems, dLog);
+  dRefine->raise();
+  // One bottom row: the timeline beside the refinement/problems/log tabs,
+  // so the 3D view keeps most of the window.
+  splitDockWidget(dTimeline, dRefine, Qt::Horizontal);
+  resizeDocks({dProject, dEditors}, {240, 440}, Qt::Horizontal);
+  resizeDocks({dTimeline, dRefine}, {720, 560}, Qt::Horizontal);
+  resizeDocks({dTimeline}, {190}, Qt::Vertical);
+  panelsMenu_ = new QMenu(tr("&Panels"), this);
+  for (QDockWidget* d :
+       {dProject, dSettings, dEditors, dInspector, dTimeline, dRefine, dProblems, dLog})
+    panelsMenu_->addAction(d->toggleViewAction());
+
+  statusRun_ = new QLabel(tr("Ready"), this);
+  statusBar()->addPermanentWidget(statusRun_, 1);
+}
+
+void MainWindow::buildActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&New Project..."), QKeySequence::New, this, &MainWindow::newProject);
+  file->addAction(tr("&Open Project..."), QKeySequence::Open, this, &MainWindow::openDialog);
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  file->addSeparator();
+  file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { saveCurrent(); });
+  file->addAction(tr("Save &As..."), QKeySequence::SaveAs, this, [this] { saveCurrentAs(); });
+  file->addAction(tr("Save A&ll"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S), this,
+                  [this] { saveAll(); });
+  file->addSeparator();
+  file->addAction(tr("Export &Screenshot..."), this, [this] {
+    const QString f =
+        QFileDialog::getSaveFileName(this, tr("Screenshot"), "tasp.png", tr("PNG images (*.png)"));
+    if (!f.isEmpty() && !view_->grab().save(f))
+      QMessageBox::warning(this, tr("Screenshot"), tr("Cannot write %1").arg(f));
+  });
+  file->addAction(tr("Export Plan &JSON..."), this, [this] {
+    if (!plan_) return;
+    const QString f =
+        QFileDialog::getSaveFileName(this, tr("Plan"), "plan.json", tr("Refined plans (*.json)"));
+    if (!f.isEmpty() && !writeAll(f, QString::fromStdString(tamp::refinedPlanJson(*plan_))))
+      QMessageBox::warning(this, tr("Plan"), tr("Cannot write %1").arg(f));
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(tr("&Undo"), QKeySequence::Undo, this, [this] {
+    if (auto* e = qobject_cast<QsciScintilla*>(tabs_->currentWidget()); e && e->hasFocus())
+      e->undo();
+    else if (settingsPanel_->isAncestorOf(QApplication::focusWidget()))
+      settingsUndo_->undo();
+    else if (e)
+      e->undo();
+  });
+  edit->addAction(tr("&Redo"), QKeySequence::Redo, this, [this] {
+    if (auto* e = qobject_cast<QsciScintilla*>(tabs_->currentWidget()); e && e->hasFocus())
+      e->redo();
+    else if (settingsPanel_->isAncestorOf(QApplication::focusWidget()))
+      settingsUndo_->redo();
+    else if (e)
+      e->redo();
+  });
+
+  QMenu* runMenu = menuBar()->addMenu(tr("&Run"));
+  runAction_ =
+      runMenu->addAction(tr("&Run Planner"), QKeySequence(Qt::Key_F5), this, [this] { run(); });
+  cancelAction_ = runMenu->addAction(tr("&Cancel"), QKeySequence(Qt::SHIFT | Qt::Key_F5), this,
+                                     &MainWindow::cancelRun);
+  cancelAction_->setEnabled(false);
+  runMenu->addAction(tr("Re-run &Last"), this, [this] {
+    if (runner_->last()) runner_->rerun(runner_->last()->record);
+  });
+  runMenu->addSeparator();
+  runMenu->addAction(tr("Play / Pause"), QKeySequence(Qt::CTRL | Qt::Key_Space), timeline_,
+                     &widgets::Timeline::togglePlay);
+  runMenu->addAction(tr("Previous Action"), QKeySequence(Qt::CTRL | Qt::Key_Left), timeline_,
+                     &widgets::Timeline::previousAction);
+  runMenu->addAction(tr("Next Action"), QKeySequence(Qt::CTRL | Qt::Key_Right), timeline_,
+                     &widgets::Timeline::nextAction);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addMenu(panelsMenu_);
+  darkAction_ = view->addAction(tr("&Dark Theme"));
+  darkAction_->setCheckable(true);
+  connect(darkAction_, &QAction::toggled, this, &MainWindow::setDarkTheme);
+  view->addAction(tr("&Reset 3D View"), this, [this] { view_->resetView(); });
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About TASP Studio"), this, [this] {
+    QMessageBox::about(this, tr("About TASP Studio"),
+                       tr("<b>TASP Studio</b> %1<br>Task and Skill Planning: hierarchical "
+                          "planning with black-box robot skills.")
+                           .arg(QApplication::applicationVersion()));
+  });
+}
+
+void MainWindow::setDarkTheme(bool dark) {
+  dark_ = dark;
+  if (darkAction_ && darkAction_->isChecked() != dark) darkAction_->setChecked(dark);
+  QApplication::setStyle(QStyleFactory::create("Fusion"));
+  QPalette p;
+  if (dark) {
+    p.setColor(QPalette::Window, QColor(45, 45, 48));
+    p.setColor(QPalette::WindowText, QColor(220, 220, 220));
+    p.setColor(QPalette::Base, QColor(30, 30, 30));
+    p.setColor(QPalette::AlternateBase, QColor(45, 45, 48));
+    p.setColor(QPalette::Text, QColor(220, 220, 220));
+    p.setColor(QPalette::Button, QColor(55, 55, 58));
+    p.setColor(QPalette::ButtonText, QColor(220, 220, 220));
+    p.setColor(QPalette::Highlight, QColor(38, 79, 120));
+    p.setColor(QPalette::HighlightedText, Qt::white);
+    p.setColor(QPalette::ToolTipBase, QColor(60, 60, 60));
+    p.setColor(QPalette::ToolTipText, QColor(230, 230, 230));
+    p.setColor(QPalette::Mid, QColor(80, 80, 80));
+  } else {
+    p = QApplication::style()->standardPalette();
+  }
+  QApplication::setPalette(p);
+  for (auto& [path, e] : editors_)
+    if (auto* pe = qobject_cast<widgets::PddlEditor*>(e.data())) pe->setDarkTheme(dark);
+  QSettings().setValue("window/dark", dark);
+}
+
+// ------------------------------------------------------------- documents
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList recent = QSettings().value("recent").toStringList();
+  for (const QString& r : recent)
+    recentMenu_->addAction(r, this, [this, r] {
+      if (maybeSave()) openProject(r);
+    });
+  recentMenu_->addSeparator();
+  auto* clear = recentMenu_->addAction(tr("&Clear"), this, [this] {
+    QSettings().remove("recent");
+    rebuildRecentMenu();
+  });
+  clear->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::addRecent(const QString& path) {
+  QSettings st;
+  QStringList recent = st.value("recent").toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > kMaxRecent) recent.removeLast();
+  st.setValue("recent", recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::openDialog() {
+  if (!maybeSave()) return;
+  const QString f = QFileDialog::getOpenFileName(this, tr("Open Project"), QString(),
+                                                 tr("TASP projects (*.yaml *.yml)"));
+  if (!f.isEmpty()) openProject(f);
+}
+
+void MainWindow::newProject() {
+  if (!maybeSave()) return;
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("New Project in Folder"));
+  if (dir.isEmpty()) return;
+  const QDir d(dir);
+  if (d.exists("project.yaml")) {
+    QMessageBox::warning(this, tr("New Project"),
+                         tr("%1 already has a project.yaml; open it instead.").arg(dir));
+    return;
+  }
+  // A skeleton that loads: the user fills in the scene and the skills, and
+  // Problems says what is missing as they go.
+  writeAll(d.filePath("domain.pddl"),
+           "(define (domain new-domain)\n  (:requirements :strips :typing)\n  (:types place)\n"
+           "  (:predicates (at ?p - place))\n  (:action go\n    :parameters (?from ?to - place)\n"
+           "    :precondition (at ?from)\n    :effect (and (not (at ?from)) (at ?to))))\n");
+  writeAll(d.filePath("problem.pddl"),
+           "(define (problem new-problem)\n  (:domain new-domain)\n  (:objects a b - place)\n"
+           "  (:init (at a))\n  (:goal (at b)))\n");
+  writeAll(d.filePath("project.yaml"),
+           "# TASP project (docs/project-format.md)\ndomain: domain.pddl\nproblem: "
+           "problem.pddl\nscene: scene.yaml\nrobot: robot\nskills: []\n");
+  openProject(d.filePath("project.yaml"));
+}
+
+QsciScintilla* MainWindow::editorFor(const QString& path) const {
+  auto it = editors_.find(absolute(path));
+  return it == editors_.end() ? nullptr : it->second.data();
+}
+
+widgets::PddlEditor* MainWindow::domainEditor() const {
+  if (!loaded_ || !loaded_->project) return nullptr;
+  return qobject_cast<widgets::PddlEditor*>(
+      editorFor(QString::fromStdString(loaded_->project->resolve(loaded_->project->domainFile))));
+}
+
+widgets::PddlEditor* MainWindow::problemEditor() const {
+  if (!loaded_ || !loaded_->project) return nullptr;
+  return qobject_cast<widgets::PddlEditor*>(
+      editorFor(QString::fromStdString(loaded_->project->resolve(loaded_->project->problemFile))));
+}
+
+QsciScintilla* MainWindow::openEditor(const QString& pathIn) {
+  const QString path = absolute(pathIn);
+  if (auto* e = editorFor(path)) return e;
+  QsciScintilla* editor = nullptr;
+  if (path.endsWith(".pddl", Qt::CaseInsensitive)) {
+    auto* pe = new widgets::PddlEditor(tabs_);
+    QString error;
+    if (!pe->loadFile(path, &error)) {
+      delete pe;
+      appendLog(tr("cannot open %1: %2").arg(path, error));
+      return nullptr;
+    }
+    pe->setDarkTheme(dark_);
+    connect(pe, &widgets::PddlEditor::diagnosticsChanged, this, &MainWindow::refreshProblems);
+    connect(pe, &widgets::PddlEditor::definitionRequested, this,
+            [this](const QString& file, int line, int col) { jumpTo(file, line, col); });
+    editor = pe;
+  } else {
+    bool ok = false;
+    const QString text = readAll(path, &ok);
+    if (!ok) {
+      appendLog(tr("cannot open %1").arg(path));
+      return nullptr;
+    }
+    editor = new QsciScintilla(tabs_);
+    auto* lexer = new QsciLexerYAML(editor);
+    QFont mono("Monospace");
+    mono.setStyleHint(QFont::TypeWriter);
+    lexer->setDefaultFont(mono);
+    lexer->setFont(mono);
+    editor->setLexer(lexer);
+    editor->setMarginLineNumbers(0, true);
+    editor->setMarginWidth(0, "00000");
+    editor->setText(text);
+    editor->setModified(false);
+    editor->SendScintilla(QsciScintilla::SCI_EMPTYUNDOBUFFER);
+  }
+  editor->setObjectName(path);
+  editors_[path] = editor;
+  const int tab = tabs_->addTab(editor, QFileInfo(path).fileName());
+  tabs_->setTabToolTip(tab, path);
+  connect(editor, &QsciScintilla::modificationChanged, this, [this, editor](bool modified) {
+    const int i = tabs_->indexOf(editor);
+    if (i >= 0)
+      tabs_->setTabText(i, QFileInfo(editor->objectName()).fileName() + (modified ? " *" : ""));
+    updateTitle();
+  });
+  // The problem is checked against the domain as it is in its editor.
+  if (auto* pe = qobject_cast<widgets::PddlEditor*>(editor)) {
+    auto* dom = domainEditor();
+    auto* prob = problemEditor();
+    if (pe == prob && dom) {
+      prob->setDomainText(dom->text(), dom->fileName());
+      prob->checkNow();
+    }
+    if (pe == dom && prob) {
+      prob->setDomainText(dom->text(), dom->fileName());
+      prob->checkNow();
+    }
+    if (pe == dom)
+      connect(dom, &QsciScintilla::textChanged, this, [this] {
+        auto* d = domainEditor();
+        auto* p = problemEditor();
+        if (d && p) p->setDomainText(d->text(), d->fileName());
+      });
+  }
+  return editor;
+}
+
+void MainWindow::closeEditors() {
+  for (auto& [path, e] : editors_)
+    if (e) {
+      tabs_->removeTab(tabs_->indexOf(e));
+      e->deleteLater();
+    }
+  editors_.clear();
+}
+
+bool MainWindow::openProject(const QString& pathIn) {
+  const QString path = absolute(pathIn);
+  if (!QFileInfo::exists(path)) {
+    QMessageBox::warning(this, tr("Open Project"), tr("%1 does not exist.").arg(path));
+    return false;
+  }
+  runner_->cancel();
+  closeEditors();
+  projectPath_ = path;
+  loaded_ =
+      std::make_shared<project::LoadedProject>(project::loadProject(path.toStdString(), meshes_));
+  plan_.reset();
+  runLog_.reset();
+  timeline_->setPlan(nullptr);
+  inspector_->setPlan(nullptr);
+  refinements_->setLog(nullptr);
+  if (loaded_->project) settings_ = loaded_->project->planner;
+  settingsUndo_->clear();
+  refreshSettingsForm();
+  // Every file of the project in an editor, even when it has errors.
+  openEditor(path);
+  if (loaded_->project) {
+    const auto& p = *loaded_->project;
+    openEditor(QString::fromStdString(p.resolve(p.domainFile)));
+    openEditor(QString::fromStdString(p.resolve(p.problemFile)));
+    openEditor(QString::fromStdString(p.resolve(p.sceneFile)));
+  }
+  if (auto* d = domainEditor()) tabs_->setCurrentWidget(d);
+  view_->setScene(loaded_->scene);
+  view_->setHighlighted({});
+  fillProjectTree();
+  refreshProblems();
+  addRecent(path);
+  updateTitle();
+  appendLog(loaded_->ok() ? tr("opened %1").arg(path)
+                          : tr("opened %1 with %2 error(s): see Problems")
+                                .arg(path)
+                                .arg(loaded_->diagnostics.errorCount()));
+  offerRecovery();
+  return true;
+}
+
+void MainWindow::fillProjectTree() {
+  projectTree_->clear();
+  if (!loaded_) return;
+  auto* files = new QTreeWidgetItem(projectTree_, {tr("Files")});
+  auto addFile = [&](const QString& label, const std::string& rel) {
+    if (!loaded_->project) return;
+    auto* i = new QTreeWidgetItem(files, {label + ": " + QString::fromStdString(rel)});
+    i->setData(0, Qt::UserRole, QString::fromStdString(loaded_->project->resolve(rel)));
+  };
+  auto* pi =
+      new QTreeWidgetItem(files, {tr("project: %1").arg(QFileInfo(projectPath_).fileName())});
+  pi->setData(0, Qt::UserRole, projectPath_);
+  if (loaded_->project) {
+    addFile(tr("domain"), loaded_->project->domainFile);
+    addFile(tr("problem"), loaded_->project->problemFile);
+    addFile(tr("scene"), loaded_->project->sceneFile);
+    auto* skills = new QTreeWidgetItem(projectTree_, {tr("Skills")});
+    for (const auto& s : loaded_->project->skills) {
+      auto* i = new QTreeWidgetItem(
+          skills, {QString::fromStdString(s.name + "  (" + project::kindName(s.kind) + ", " +
+                                          s.action + ")")});
+      i->setToolTip(0, QString::fromStdString("action " + s.action));
+    }
+    skills->setExpanded(true);
+  }
+  if (loaded_->scene) {
+    auto* robots = new QTreeWidgetItem(projectTree_, {tr("Robots and furniture")});
+    for (const auto& r : loaded_->scene->robots) {
+      auto* ri = new QTreeWidgetItem(robots, {QString::fromStdString(r.name)});
+      ri->setData(0, Qt::UserRole + 1, QString::fromStdString(r.name));
+      for (const auto& l : r.model->links()) {
+        auto* li = new QTreeWidgetItem(ri, {QString::fromStdString(l.name)});
+        li->setData(0, Qt::UserRole + 1, QString::fromStdString(r.name + "/" + l.name));
+      }
+    }
+    robots->setExpanded(true);
+    auto* objects = new QTreeWidgetItem(projectTree_, {tr("Objects")});
+    for (const auto& o : loaded_->scene->objects) {
+      auto* oi = new QTreeWidgetItem(objects, {QString::fromStdString(o.name)});
+      oi->setData(0, Qt::UserRole + 1, QString::fromStdString(o.name));
+    }
+    objects->setExpanded(true);
+  }
+  files->setExpanded(true);
+}
+
+bool MainWindow::saveCurrent() {
+  auto* e = qobject_cast<QsciScintilla*>(tabs_->currentWidget());
+  if (!e) return false;
+  const QString path = e->objectName();
+  if (auto* pe = qobject_cast<widgets::PddlEditor*>(e)) {
+    QString error;
+    if (!pe->saveFile(path, &error)) {
+      QMessageBox::warning(this, tr("Save"), tr("Cannot write %1: %2").arg(path, error));
+      return false;
+    }
+  } else if (!writeAll(path, e->text())) {
+    QMessageBox::warning(this, tr("Save"), tr("Cannot write %1").arg(path));
+    return false;
+  } else {
+    e->setModified(false);
+  }
+  QFile::remove(autosavePath(path));
+  statusBar()->showMessage(tr("Saved %1").arg(path), 3000);
+  return true;
+}
+
+bool MainWindow::saveCurrentAs() {
+  auto* e = qobject_cast<QsciScintilla*>(tabs_->currentWidget());
+  if (!e) return false;
+  const QString f = QFileDialog::getSaveFileName(this, tr("Save As"), e->objectName());
+  if (f.isEmpty()) return false;
+  if (!writeAll(f, e->text())) {
+    QMessageBox::warning(this, tr("Save As"), tr("Cannot write %1").arg(f));
+    return false;
+  }
+  // The document now is the new file; the old one stays as it was on disk.
+  editors_.erase(e->objectName());
+  e->setObjectName(absolute(f));
+  editors_[absolute(f)] = e;
+  if (auto* pe = qobject_cast<widgets::PddlEditor*>(e)) pe->setFileName(absolute(f));
+  e->setModified(false);
+  tabs_->setTabText(tabs_->indexOf(e), QFileInfo(f).fileName());
+  tabs_->setTabToolTip(tabs_->indexOf(e), absolute(f));
+  return true;
+}
+
+bool MainWindow::saveAll() {
+  bool ok = true;
+  for (auto& [path, ptr] : editors_) {
+    QsciScintilla* e = ptr.data();
+    if (!e || !e->isModified()) continue;
+    bool saved = false;
+    if (auto* pe = qobject_cast<widgets::PddlEditor*>(e))
+      saved = pe->saveFile(path);
+    else if ((saved = writeAll(path, e->text())))
+      e->setModified(false);
+    if (saved) QFile::remove(autosavePath(path));
+    ok = ok && saved;
+    if (!saved) appendLog(tr("cannot write %1").arg(path));
+  }
+  return ok;
+}
+
+bool MainWindow::maybeSave() {
+  QStringList dirty;
+  for (auto& [path, e] : editors_)
+    if (e && e->isModified()) dirty << QFileInfo(path).fileName();
+  if (dirty.isEmpty()) return true;
+  const auto answer = QMessageBox::question(
+      this, tr("Unsaved changes"),
+      tr("These documents have unsaved changes:\n%1\n\nSave them?").arg(dirty.join("\n")),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) return saveAll();
+  // Discarded on purpose: the autosaved copies go too.
+  for (auto& [path, e] : editors_)
+    if (e && e->isModified()) QFile::remove(autosavePath(path));
+  return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!maybeSave()) {
+    event->ignore();
+    return;
+  }
+  runner_->cancel();
+  QSettings st;
+  st.setValue("window/geometry", saveGeometry());
+  st.setValue("window/state", saveState());
+  event->accept();
+}
+
+void MainWindow::autosave() {
+  for (auto& [path, e] : editors_)
+    if (e && e->isModified()) writeAll(autosavePath(path), e->text());
+}
+
+void MainWindow::offerRecovery() {
+  // Autosaved copies newer than their file and different from it are work a
+  // crash would have lost: offer them back (the environment variable lets
+  // scripts and tests answer without a dialog).
+  QStringList found;
+  for (auto& [path, e] : editors_) {
+    const QString a = autosavePath(path);
+    if (!e || !QFileInfo::exists(a)) continue;
+    if (readAll(a) == e->text()) {
+      QFile::remove(a);
+      continue;
+    }
+    found << path;
+  }
+  if (found.isEmpty()) return;
+  const QByteArray policy = qgetenv("TASP_STUDIO_RECOVER");
+  bool recover = policy == "yes";
+  if (policy.isEmpty())
+    recover = QMessageBox::question(
+                  this, tr("Recover unsaved work"),
+                  tr("TASP Studio did not close cleanly. Recover the unsaved changes to:\n%1?")
+                      .arg(found.join("\n"))) == QMessageBox::Yes;
+  for (const QString& path : found) {
+    auto* e = editorFor(path);
+    if (recover) {
+      e->selectAll();
+      e->replaceSelectedText(readAll(autosavePath(path)));  // undoable, marks modified
+      appendLog(tr("recovered unsaved changes to %1").arg(path));
+    } else {
+      QFile::remove(autosavePath(path));
+    }
+  }
+}
+
+void MainWindow::updateTitle() {
+  bool dirty = false;
+  for (auto& [path, e] : editors_) dirty = dirty || (e && e->isModified());
+  setWindowModified(dirty);
+  setWindowTitle((projectPath_.isEmpty()
+                      ? QString("TASP Studio")
+                      : QFileInfo(projectPath_).dir().dirName() + "/" +
+                            QFileInfo(projectPath_).fileName() + "[*] - TASP Studio"));
+}
+
+void MainWindow::appendLog(const QString& line) {
+  log_->appendPlainText(QDateTime::currentDateTime().toString("hh:mm:ss ") + line);
+}
+
+// -------------------------------------------------------------- problems
+
+void MainWindow::refreshProblems() {
+  problems_->clear();
+  auto add = [&](const QString& sev, const QString& file, int line, int col, const QString& msg) {
+    QString where = file;
+    if (line > 0) where += QString(":%1:%2").arg(line).arg(col);
+    auto* i = new QTreeWidgetItem(problems_, {sev, where, msg});
+    i->setData(0, Qt::UserRole, file);
+    i->setData(1, Qt::UserRole, line);
+    i->setData(2, Qt::UserRole, col);
+    i->setToolTip(2, msg);
+    i->setForeground(0, sev == "error" ? QColor(210, 60, 60) : QColor(200, 150, 30));
+  };
+  // Live diagnostics of the PDDL editors replace the loader's for their files.
+  QStringList live;
+  for (auto& [path, e] : editors_)
+    if (auto* pe = qobject_cast<widgets::PddlEditor*>(e.data())) {
+      live << path;
+      for (const auto& d : pe->diagnostics()) add(d.severity, path, d.line, d.col, d.message);
+    }
+  if (loaded_)
+    for (const Diagnostic& d : loaded_->diagnostics.all()) {
+      const QString file = absolute(QString::fromStdString(d.file));
+      if (live.contains(file)) continue;
+      add(severityName(d.severity), file, static_cast<int>(d.range.begin.line),
+          static_cast<int>(d.range.begin.col), QString::fromStdString(d.message));
+    }
+}
+
+QStringList MainWindow::problemLines() const {
+  QStringList out;
+  for (int i = 0; i < problems_->topLevelItemCount(); ++i) {
+    const auto* it = problems_->topLevelItem(i);
+    out << it->text(1) + ": " + it->text(0) + ": " + it->text(2);
+  }
+  return out;
+}
+
+void MainWindow::jumpTo(const QString& file, int line, int col) {
+  if (file.isEmpty()) return;
+  auto* e = openEditor(file);
+  if (!e) return;
+  tabs_->setCurrentWidget(e);
+  if (auto* dockW = qobject_cast<QDockWidget*>(tabs_->parentWidget())) dockW->raise();
+  if (auto* pe = qobject_cast<widgets::PddlEditor*>(e))
+    pe->goTo(std::max(1, line), std::max(1, col));
+  else
+    e->setCursorPosition(std::max(0, line - 1), std::max(0, col - 1));
+  e->setFocus();
+}
+
+// -------------------------------------------------------------- settings
+
+void MainWindow::buildSettingsForm() {
+  for (const auto& o : project::plannerOptions()) {
+    QWidget* w = nullptr;
+    const std::string key = o.key;
+    auto commit = [this, key](const std::string& value) {
+      if (project::optionValue(settings_, key) == value) return;
+      if (auto err = setSetting(key, value)) {
+        statusBar()->showMessage(QString::fromStdString(*err), 5000);
+        refreshSettingsForm();
+      }
+    };
+    switch (o.kind) {
+      case project::PlannerOption::Kind::Boolean: {
+        auto* c = new QCheckBox(settingsPanel_);
+        connect(c, &QCheckBox::toggled, this, [commit](bool on) { commit(on ? "true" : "false"); });
+        w = c;
+        break;
+      }
+      case project::PlannerOption::Kind::Choice: {
+        auto* c = new QComboBox(settingsPanel_);
+        const auto names =
+            o.choicesOf == "task_planners" ? symbolic::plannerNames() : motion::plannerNames();
+        for (const auto& n : names) c->addItem(QString::fromStdString(n));
+        connect(c, &QComboBox::textActivated, this,
+                [commit](const QString& t) { commit(t.toStdString()); });
+        w = c;
+        break;
+      }
+      case project::PlannerOption::Kind::Integer:
+      case project::PlannerOption::Kind::Number: {
+        // A line edit with the option's own validation: 64-bit seeds do not
+        // fit a QSpinBox, and one rule (setOptionValue) judges every value.
+        auto* e = new QLineEdit(settingsPanel_);
+        connect(e, &QLineEdit::editingFinished, this,
+                [commit, e] { commit(e->text().trimmed().toStdString()); });
+        w = e;
+        break;
+      }
+    }
+    w->setObjectName(QString::fromStdString("setting." + o.key));
+    w->setToolTip(QString::fromStdString(o.help));
+    settingsForm_->addRow(QString::fromStdString(o.label), w);
+  }
+}
+
+void MainWindow::refreshSettingsForm() {
+  for (const auto& o : project::plannerOptions()) {
+    auto* w = settingsPanel_->findChild<QWidget*>(QString::fromStdString("setting." + o.key));
+    const QString v = QString::fromStdString(project::optionValue(settings_, o.key));
+    const QSignalBlocker block(w);
+    if (auto* c = qobject_cast<QCheckBox*>(w)) c->setChecked(v == "true");
+    if (auto* c = qobject_cast<QComboBox*>(w)) {
+      if (c->findText(v) < 0) c->addItem(v);
+      c->setCurrentText(v);
+    }
+    if (auto* e = qobject_cast<QLineEdit*>(w)) e->setText(v);
+  }
+}
+
+std::optional<std::string> MainWindow::setSetting(const std::string& key,
+                                                  const std::string& value) {
+  project::PlannerSettings probe = settings_;
+  if (auto err = project::setOptionValue(probe, key, value)) return err;
+  settingsUndo_->push(new SettingCommand(settings_, key, project::optionValue(settings_, key),
+                                         value, [this] { refreshSettingsForm(); }));
+  return std::nullopt;
+}
+
+// ------------------------------------------------------------------- run
+
+bool MainWindow::run() {
+  if (runner_->running() || projectPath_.isEmpty()) return false;
+  if (!saveAll()) {
+    statusRun_->setText(tr("Not run: a document could not be saved"));
+    return false;
+  }
+  auto fresh = std::make_shared<project::LoadedProject>(
+      project::loadProject(projectPath_.toStdString(), meshes_));
+  loaded_ = fresh;
+  refreshProblems();
+  if (!fresh->ok()) {
+    statusRun_->setText(tr("Not run: the project has %1 error(s), see Problems")
+                            .arg(fresh->diagnostics.errorCount()));
+    appendLog(QString::fromStdString(fresh->diagnostics.formatAll()).trimmed());
+    if (auto* d = findChild<QDockWidget*>("dock.problems")) d->raise();
+    return false;
+  }
+  if (view_->scene() != fresh->scene) view_->setScene(fresh->scene);
+  runAction_->setEnabled(false);
+  cancelAction_->setEnabled(true);
+  appendLog(tr("run: %1, seed %2").arg(projectPath_).arg(settings_.seed));
+  return runner_->start(fresh, settings_);
+}
+
+void MainWindow::cancelRun() { runner_->cancel(); }
+
+void MainWindow::onProgress(const widgets::RunProgress& p) {
+  statusRun_->setText(tr("%1 | task plans %2 | refined %3 | failures %4 | learned %5 | %6 s")
+                          .arg(p.phase)
+                          .arg(p.taskPlans)
+                          .arg(p.actionsRefined)
+                          .arg(p.failures)
+                          .arg(p.learned)
+                          .arg(p.elapsed, 0, 'f', 1));
+}
+
+void MainWindow::onRunFinished(const widgets::RunOutcome& outcome) {
+  runAction_->setEnabled(true);
+  cancelAction_->setEnabled(false);
+  const auto& r = *outcome.result;
+  runLog_ = std::make_shared<const tamp::RefinementLog>(r.log);
+  refinements_->setLog(runLog_);
+  if (r.plan) {
+    plan_ = std::make_shared<const tamp::RefinedPlan>(*r.plan);
+    timeline_->setPlan(plan_);
+    inspector_->setPlan(plan_);
+    appendLog(tr("solved: %1 actions, %2 s of motion, in %3 s")
+                  .arg(plan_->actions.size())
+                  .arg(plan_->duration, 0, 'f', 1)
+                  .arg(outcome.seconds, 0, 'f', 2));
+    statusRun_->setText(tr("Solved: %1 actions (run %2, seed %3, %4 s)")
+                            .arg(plan_->actions.size())
+                            .arg(outcome.record.number)
+                            .arg(outcome.record.settings.seed)
+                            .arg(outcome.seconds, 0, 'f', 2));
+  } else {
+    appendLog(tr("%1: %2").arg(tamp::toString(r.status), QString::fromStdString(r.reason)));
+    statusRun_->setText(
+        tr("%1: %2").arg(tamp::toString(r.status), QString::fromStdString(r.reason).left(160)));
+    if (auto* d = findChild<QDockWidget*>("dock.refinement")) d->raise();
+    refinements_->selectFirstFailure();
+  }
+  Q_EMIT runFinished(r.plan.has_value());
+}
+
+void MainWindow::onTime(double t) {
+  if (!plan_) return;
+  if (auto w = tamp::worldAt(*plan_, t)) view_->setState(*w);
+}
+
+void MainWindow::showAttempt(int index) {
+  if (!runLog_ || index < 0 || static_cast<std::size_t>(index) >= runLog_->attempts.size()) return;
+  const auto& a = runLog_->attempts[static_cast<std::size_t>(index)];
+  // The world where the attempt started: the plan's, when the step is part
+  // of it, else the scene's initial placement.
+  std::optional<scene::SceneState> world;
+  if (plan_ && a.step >= 0 && static_cast<std::size_t>(a.step) < plan_->actions.size())
+    world = tamp::worldAt(*plan_, plan_->actions[static_cast<std::size_t>(a.step)].start);
+  if (!world && loaded_->scene) world = scene::SceneState(loaded_->scene);
+  const int robot = loaded_->scene && loaded_->project
+                        ? loaded_->scene->findRobot(loaded_->project->robot).value_or(-1)
+                        : -1;
+  const auto& q = a.attempt.configuration;
+  if (world && robot >= 0) {
+    const auto& inst = loaded_->scene->robots[static_cast<std::size_t>(robot)];
+    if (inst.mobile && q.size() == 3)
+      world->setBasePose(
+          robot, scene::Transform::planar(q[0], q[1], q[2], world->basePose(robot).translation.z));
+    else if (q.size() == world->configuration(robot).size())
+      world->setConfiguration(robot, q);
+  }
+  if (world) view_->setState(*world);
+  std::vector<std::string> parts;
+  for (const auto& c : a.attempt.contacts.contacts) {
+    parts.push_back(c.firstName);
+    parts.push_back(c.secondName);
+  }
+  view_->setHighlighted(parts);
+
+  QString html =
+      QString("<b>%1</b> step %2, %3 sample %4: <b>%5</b>")
+          .arg(QString::fromStdString(a.action).toHtmlEscaped())
+          .arg(a.step + 1)
+          .arg(QString::fromStdString(a.skill).toHtmlEscaped())
+          .arg(a.attempt.sample + 1)
+          .arg(a.attempt.success ? tr("ok")
+                                 : QString::fromStdString(a.attempt.stage + " " + a.attempt.check));
+  html += "<br>" + QString::fromStdString(a.attempt.message).toHtmlEscaped();
+  for (const auto& l : runLog_->learned)
+    if (l.taskPlan == a.taskPlan && l.step == a.step)
+      html += "<br>" + tr("Learned <b>%1</b>: %2")
+                           .arg(QString::fromStdString(l.fact).toHtmlEscaped(),
+                                QString::fromStdString(l.because).toHtmlEscaped());
+  // A link to the PDDL action it refines.
+  if (loaded_->domain) {
+    const QString name = QString::fromStdString(a.action).mid(1).section(' ', 0, 0).remove(')');
+    for (const auto& act : loaded_->domain->actions)
+      if (QString::fromStdString(act.name.text).compare(name, Qt::CaseInsensitive) == 0) {
+        const QString file = absolute(QString::fromStdString(loaded_->domain->file));
+        const int line = static_cast<int>(act.range.begin.line);
+        const int col = static_cast<int>(act.range.begin.col);
+        html += QString("<br>PDDL: <a href=\"tasp-source:%1#%2:%3\">%4:%2:%3</a>")
+                    .arg(file)
+                    .arg(line)
+                    .arg(col)
+                    .arg(QFileInfo(file).fileName());
+      }
+  }
+  attemptDetails_->setHtml(html);
+}
 
 }  // namespace tasp::studio

@@ -1,5 +1,41 @@
 #pragma once
+// The studio's window: documents (the project file, its domain, problem and
+// scene as editor tabs), the 3D view in the middle, and dockable panels
+// around it: project tree, planner settings, timeline, state inspector,
+// refinement tree, problems and log. It assembles widgets/ and owns the
+// documents; planning and playback are the core's (through PlanRunner and
+// tamp::worldAt), exactly as `tasp` uses them.
 #include <QMainWindow>
+#include <QPointer>
+#include <QStringList>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "tasp/project/project.hpp"
+#include "tasp/scene/mesh.hpp"
+#include "tasp/widgets/plan_runner.hpp"
+
+class QAction;
+class QDockWidget;
+class QFormLayout;
+class QLabel;
+class QMenu;
+class QPlainTextEdit;
+class QTabWidget;
+class QTextBrowser;
+class QTreeWidget;
+class QTreeWidgetItem;
+class QUndoStack;
+class QsciScintilla;
+
+namespace tasp::widgets {
+class PddlEditor;
+class RefinementTree;
+class SceneView;
+class StateInspector;
+class Timeline;
+}  // namespace tasp::widgets
 
 namespace tasp::studio {
 
@@ -7,6 +43,116 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
   explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Opens a project and the files it names. A project with errors opens
+  // anyway: its files are in the editors and the errors in Problems.
+  bool openProject(const QString& path);
+  [[nodiscard]] QString projectPath() const { return projectPath_; }
+  // The loaded project (null before one is opened); reloaded from disk on
+  // every run.
+  [[nodiscard]] const std::shared_ptr<const project::LoadedProject>& loaded() const {
+    return loaded_;
+  }
+
+  // Runs the planner on the saved project with the settings in the Planner
+  // panel (unsaved editors are saved first, like an IDE before a build).
+  bool run();
+  void cancelRun();
+  // Saves every modified document; false when one cannot be written.
+  bool saveAll();
+  // Writes every modified document's text beside it (".NAME.tasp-autosave");
+  // a timer calls it every 30 s, and openProject offers such copies back.
+  void autosave();
+
+  void setDarkTheme(bool dark);
+  [[nodiscard]] bool darkTheme() const { return dark_; }
+
+  // Panels, for scripting and the GUI tests.
+  [[nodiscard]] widgets::SceneView* sceneView() const { return view_; }
+  [[nodiscard]] widgets::Timeline* timeline() const { return timeline_; }
+  [[nodiscard]] widgets::PlanRunner* runner() const { return runner_; }
+  [[nodiscard]] widgets::StateInspector* stateInspector() const { return inspector_; }
+  [[nodiscard]] widgets::RefinementTree* refinementTree() const { return refinements_; }
+  [[nodiscard]] QTreeWidget* problemsPanel() const { return problems_; }
+  [[nodiscard]] QPlainTextEdit* logPanel() const { return log_; }
+  [[nodiscard]] QTabWidget* editorTabs() const { return tabs_; }
+  [[nodiscard]] QMenu* panelsMenu() const { return panelsMenu_; }
+  [[nodiscard]] QUndoStack* settingsUndo() const { return settingsUndo_; }
+  // The editor of a file of the project (absolute path), or null.
+  [[nodiscard]] QsciScintilla* editorFor(const QString& path) const;
+  [[nodiscard]] widgets::PddlEditor* domainEditor() const;
+  [[nodiscard]] widgets::PddlEditor* problemEditor() const;
+  // The planner settings the next run uses.
+  [[nodiscard]] const project::PlannerSettings& settings() const { return settings_; }
+  // Changes one setting as the form does (undoable); the error when refused.
+  std::optional<std::string> setSetting(const std::string& key, const std::string& value);
+  // Shows a failed attempt of the last run's log in 3D: the world at that
+  // step, the base where the sample put it, the colliding parts red.
+  void showAttempt(int attempt);
+  // Problems panel entries as text ("file:line:col: severity: message").
+  [[nodiscard]] QStringList problemLines() const;
+
+ Q_SIGNALS:
+  void runFinished(bool solved);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildActions();
+  void buildPanels();
+  QDockWidget* dock(const QString& title, const QString& objectName, QWidget* w,
+                    Qt::DockWidgetArea area);
+  void rebuildRecentMenu();
+  void addRecent(const QString& path);
+  void newProject();
+  void openDialog();
+  bool saveCurrent();
+  bool saveCurrentAs();
+  bool maybeSave();  // asks about unsaved documents; false: the user cancelled
+  QsciScintilla* openEditor(const QString& path);
+  void closeEditors();
+  void fillProjectTree();
+  void buildSettingsForm();
+  void refreshSettingsForm();
+  void refreshProblems();
+  void jumpTo(const QString& file, int line, int col);
+  void onTime(double t);
+  void onRunFinished(const widgets::RunOutcome& outcome);
+  void onProgress(const widgets::RunProgress& p);
+  void updateTitle();
+  void offerRecovery();
+  void appendLog(const QString& line);
+
+  QString projectPath_;
+  std::shared_ptr<const project::LoadedProject> loaded_;
+  scene::MeshCache meshes_;
+  project::PlannerSettings settings_;
+  std::shared_ptr<const tamp::RefinedPlan> plan_;
+  std::shared_ptr<const tamp::RefinementLog> runLog_;
+  bool dark_ = false;
+
+  widgets::SceneView* view_ = nullptr;
+  widgets::Timeline* timeline_ = nullptr;
+  widgets::PlanRunner* runner_ = nullptr;
+  widgets::StateInspector* inspector_ = nullptr;
+  widgets::RefinementTree* refinements_ = nullptr;
+  QTextBrowser* attemptDetails_ = nullptr;
+  QTreeWidget* projectTree_ = nullptr;
+  QTreeWidget* problems_ = nullptr;
+  QPlainTextEdit* log_ = nullptr;
+  QTabWidget* tabs_ = nullptr;
+  QWidget* settingsPanel_ = nullptr;
+  QFormLayout* settingsForm_ = nullptr;
+  QUndoStack* settingsUndo_ = nullptr;
+  QLabel* statusRun_ = nullptr;
+  QMenu* panelsMenu_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QAction* runAction_ = nullptr;
+  QAction* cancelAction_ = nullptr;
+  QAction* darkAction_ = nullptr;
+  std::map<QString, QPointer<QsciScintilla>> editors_;  // absolute path -> editor
 };
 
 }  // namespace tasp::studio

@@ -113,9 +113,9 @@ void RefinementTree::setLog(std::shared_ptr<const tamp::RefinementLog> log) {
                          .arg(QString::fromStdString(a.action))
                          .arg(QString::fromStdString(a.skill))
                          .arg(a.attempt.sample + 1));
-    item->setText(1, a.attempt.success ? tr("ok")
-                                       : QString::fromStdString(a.attempt.stage + " " +
-                                                                a.attempt.check));
+    item->setText(1, a.attempt.success
+                         ? tr("ok")
+                         : QString::fromStdString(a.attempt.stage + " " + a.attempt.check));
     QString msg = QString::fromStdString(a.attempt.message);
     if (a.explanation) {
       QStringList ig;
@@ -133,9 +133,8 @@ void RefinementTree::setLog(std::shared_ptr<const tamp::RefinementLog> log) {
   for (const auto& l : log_->learned) {
     if (l.taskPlan < 1 || static_cast<std::size_t>(l.taskPlan) > plans.size()) continue;
     auto* item = new QTreeWidgetItem(plans[static_cast<std::size_t>(l.taskPlan - 1)]);
-    item->setText(0, tr("learned %1 before step %2")
-                         .arg(QString::fromStdString(l.fact))
-                         .arg(l.step + 1));
+    item->setText(
+        0, tr("learned %1 before step %2").arg(QString::fromStdString(l.fact)).arg(l.step + 1));
     item->setText(2, QString::fromStdString(l.because));
     item->setToolTip(2, QString::fromStdString(l.because));
     QFont f = item->font(0);

@@ -100,11 +100,11 @@ class TimelineCanvas : public QWidget {
       g.drawLine(QPointF(x(a.start), 0), QPointF(x(a.start), height()));
       const QRectF label(x(a.start) + 2, 0, x(a.end) - x(a.start) - 2, 15);
       g.setPen(static_cast<int>(ai) == owner_->currentAction() ? palette().highlight().color()
-                                                                : palette().text().color());
-      g.drawText(label, Qt::AlignLeft | Qt::AlignVCenter,
-                 g.fontMetrics().elidedText(QString::fromStdString(a.skill.empty() ? a.action
-                                                                                   : a.skill),
-                                            Qt::ElideRight, static_cast<int>(label.width())));
+                                                               : palette().text().color());
+      g.drawText(
+          label, Qt::AlignLeft | Qt::AlignVCenter,
+          g.fontMetrics().elidedText(QString::fromStdString(a.skill.empty() ? a.action : a.skill),
+                                     Qt::ElideRight, static_cast<int>(label.width())));
       for (const auto& s : a.segments) {
         const double d = s.trajectory.duration();
         auto block = [&](const QString& lane, QColor c) {
@@ -289,8 +289,7 @@ void Timeline::sync() {
   slider_->setEnabled(plan_ && d > 0);
   slider_->setValue(d > 0 ? static_cast<int>(std::lround(time_ / d * kSliderSteps)) : 0);
   QString label = QString("%1 / %2 s").arg(time_, 0, 'f', 2).arg(d, 0, 'f', 2);
-  if (plan_ && action_ >= 0)
-    label += QString("  #%1").arg(action_ + 1);
+  if (plan_ && action_ >= 0) label += QString("  #%1").arg(action_ + 1);
   timeLabel_->setText(label);
   canvas_->update();
   syncing_ = false;

@@ -1,0 +1,106 @@
+#pragma once
+// widgets/SceneView: the studio's 3D view of a scene. It draws every robot,
+// articulated piece of furniture and object of a tasp::scene::Scene with
+// OpenSceneGraph inside a QOpenGLWidget, follows a SceneState (cheap enough
+// to call at 60 Hz while a plan is scrubbed), highlights named parts (the
+// colliding links of a failed refinement), draws an optional polyline (an
+// end-effector trail) and reports what a click hit.
+//
+// OSG stays behind a pimpl: including this header pulls in Qt only.
+//
+// Names: a robot link is "robot/link" ("spot/body", "d1/panel"), an object
+// is its own name ("e1"), a whole robot or piece of furniture is its name
+// ("spot"). setHighlighted and picked() use the same names.
+//
+// Meshes with many triangles are drawn simplified (vertex clustering), since
+// Mesa's software renderer, the renderer CI and many virtual machines use,
+// draws only a few million triangles a second; collision checking never sees
+// these copies.
+
+#include <QImage>
+#include <QOpenGLWidget>
+#include <QPointF>
+#include <QString>
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tasp::scene {
+class Scene;
+class SceneState;
+}  // namespace tasp::scene
+
+namespace tasp::widgets {
+
+class SceneView : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  explicit SceneView(QWidget* parent = nullptr);
+  ~SceneView() override;
+  SceneView(const SceneView&) = delete;
+  SceneView& operator=(const SceneView&) = delete;
+
+  // Builds the drawing of `scene` at its initial placement and frames it
+  // from a 3/4 view. Null clears the view (the ground grid stays).
+  void setScene(std::shared_ptr<const tasp::scene::Scene> scene);
+  [[nodiscard]] const std::shared_ptr<const tasp::scene::Scene>& scene() const;
+
+  // Moves every link and object to where `state` puts them. States of
+  // another Scene instance are accepted when they have the same robots,
+  // links and objects (a reloaded scene file); others are ignored.
+  void setState(const tasp::scene::SceneState& state);
+
+  // Draws the named parts (see the naming note above) in bright red-orange;
+  // an empty list clears. Unknown names are ignored.
+  void setHighlighted(const std::vector<std::string>& names);
+  [[nodiscard]] const std::vector<std::string>& highlighted() const;
+
+  // A polyline through world points (an end-effector trail); empty hides it.
+  void setTrail(const std::vector<std::array<double, 3>>& points);
+
+  // Back to the 3/4 view that frames the whole scene.
+  void resetView();
+  // The same view direction, framing only the named parts (a robot, the
+  // colliding links of a failure); the whole scene when none is known.
+  void focusOn(const std::vector<std::string>& names);
+
+  // The part drawn at `pos` (widget coordinates): "robot/link", an object
+  // name, or "" for nothing (the grid and the trail are never picked).
+  [[nodiscard]] QString pickAt(const QPointF& pos);
+  // Where a world point is drawn, in widget coordinates, or nullopt when it
+  // is behind the camera. For overlays and tests.
+  [[nodiscard]] std::optional<QPointF> project(const std::array<double, 3>& world) const;
+
+  // Triangles of the meshes as drawn (after simplification, counted once
+  // per link or object that shows them); primitives are not counted.
+  [[nodiscard]] std::size_t drawnMeshTriangles() const;
+
+  // The current picture (renders a frame first).
+  [[nodiscard]] QImage grab();
+
+ Q_SIGNALS:
+  // A left click without drag: the name of what is under the cursor, or ""
+  // (see pickAt).
+  void picked(QString name);
+
+ protected:
+  void initializeGL() override;
+  void resizeGL(int w, int h) override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tasp::widgets

@@ -1,0 +1,681 @@
+#include "tasp/widgets/scene_view.hpp"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+#include <utility>
+
+// OSG's headers are included as system headers by CMake; the pragmas cover
+// the warnings GCC still reports from inline code they expand into ours.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wold-style-cast"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wpedantic"
+#include <osg/ComputeBoundsVisitor>
+#include <osg/GLObjects>
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/LightModel>
+#include <osg/LineWidth>
+#include <osg/Material>
+#include <osg/MatrixTransform>
+#include <osg/ShapeDrawable>
+#include <osgGA/TrackballManipulator>
+#include <osgUtil/LineSegmentIntersector>
+#include <osgUtil/SmoothingVisitor>
+#include <osgViewer/Viewer>
+#pragma GCC diagnostic pop
+
+#include "scene_display_mesh.hpp"
+#include "tasp/scene/scene.hpp"
+
+namespace tasp::widgets {
+namespace {
+
+namespace ts = tasp::scene;
+
+// Visual meshes above this many triangles are drawn simplified. The dual
+// iiwa has 16 arm meshes of 26 000 to 43 000 triangles; at 4 000 each the
+// whole bimanual scene stays under 100 000 triangles, about 25 frames a
+// second in Mesa's llvmpipe on one core.
+constexpr std::size_t kMaxMeshTriangles = 4000;
+
+// Node masks: what picking sees, and what it skips (grid, trail).
+constexpr osg::Node::NodeMask kPickableMask = 0x1;
+constexpr osg::Node::NodeMask kDecorationMask = 0x2;
+
+// Vertical field of view of the camera, degrees.
+constexpr double kFovY = 35.0;
+
+// Muted colours, one per robot, piece of furniture or object in scene
+// order. None of them is red-dominant, so the highlight colour stands out.
+constexpr std::array<std::array<float, 3>, 8> kPalette{{{0.56f, 0.63f, 0.72f},
+                                                        {0.63f, 0.71f, 0.56f},
+                                                        {0.80f, 0.74f, 0.60f},
+                                                        {0.62f, 0.58f, 0.72f},
+                                                        {0.53f, 0.69f, 0.69f},
+                                                        {0.74f, 0.68f, 0.52f},
+                                                        {0.68f, 0.68f, 0.64f},
+                                                        {0.52f, 0.60f, 0.54f}}};
+
+// Our Transform maps column vectors (x' = R x + t); OSG multiplies row
+// vectors from the left (x' = x M), so M holds R transposed and t in its
+// last row.
+osg::Matrixd toOsg(const ts::Transform& t) {
+  const ts::Mat3& r = t.rotation;
+  return osg::Matrixd(r(0, 0), r(1, 0), r(2, 0), 0.0,  //
+                      r(0, 1), r(1, 1), r(2, 1), 0.0,  //
+                      r(0, 2), r(1, 2), r(2, 2), 0.0,  //
+                      t.translation.x, t.translation.y, t.translation.z, 1.0);
+}
+
+osg::ref_ptr<osg::Material> makeMaterial(const std::array<float, 3>& c) {
+  osg::ref_ptr<osg::Material> m = new osg::Material;
+  const osg::Vec4 diffuse(c[0], c[1], c[2], 1.0f);
+  m->setDiffuse(osg::Material::FRONT_AND_BACK, diffuse);
+  m->setAmbient(osg::Material::FRONT_AND_BACK, diffuse * 0.45f);
+  m->setSpecular(osg::Material::FRONT_AND_BACK, osg::Vec4(0.18f, 0.18f, 0.18f, 1.0f));
+  m->setShininess(osg::Material::FRONT_AND_BACK, 24.0f);
+  return m;
+}
+
+osg::ref_ptr<osg::Material> makeHighlightMaterial() {
+  osg::ref_ptr<osg::Material> m = makeMaterial({1.0f, 0.28f, 0.05f});
+  // Emission keeps the highlight bright on faces turned from the light.
+  m->setEmission(osg::Material::FRONT_AND_BACK, osg::Vec4(0.45f, 0.08f, 0.0f, 1.0f));
+  return m;
+}
+
+// A visual mesh as OSG geometry: simplified, with per-vertex normals that
+// are smooth within 40 degrees and split along sharper creases (flat
+// normals would show the facets of curved casings, smooth ones would round
+// off box edges).
+osg::ref_ptr<osg::Geometry> makeMeshGeometry(const ts::TriangleMesh& mesh, std::size_t& triangles) {
+  const detail::DisplayMesh display = detail::makeDisplayMesh(mesh, kMaxMeshTriangles);
+  osg::ref_ptr<osg::Vec3Array> vertices = new osg::Vec3Array;
+  vertices->reserve(display.vertices.size());
+  for (const auto& v : display.vertices) vertices->push_back(osg::Vec3(v[0], v[1], v[2]));
+  osg::ref_ptr<osg::DrawElementsUInt> elements = new osg::DrawElementsUInt(GL_TRIANGLES);
+  elements->reserve(display.triangles.size() * 3);
+  for (const auto& t : display.triangles) {
+    elements->push_back(t[0]);
+    elements->push_back(t[1]);
+    elements->push_back(t[2]);
+  }
+  osg::ref_ptr<osg::Geometry> geometry = new osg::Geometry;
+  geometry->setVertexArray(vertices);
+  geometry->addPrimitiveSet(elements);
+  osgUtil::SmoothingVisitor::smooth(*geometry, osg::DegreesToRadians(40.0));
+  // Vertex buffers: display lists of large meshes are slow to compile in
+  // Mesa and gain nothing over VBOs.
+  geometry->setUseDisplayList(false);
+  geometry->setUseVertexBufferObjects(true);
+  triangles = display.triangles.size();
+  return geometry;
+}
+
+osg::ref_ptr<osg::Geode> makeGrid(double x0, double y0, double x1, double y1) {
+  osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
+  for (double x = x0; x <= x1 + 1e-9; x += 1.0) {
+    v->push_back(osg::Vec3d(x, y0, 0));
+    v->push_back(osg::Vec3d(x, y1, 0));
+  }
+  for (double y = y0; y <= y1 + 1e-9; y += 1.0) {
+    v->push_back(osg::Vec3d(x0, y, 0));
+    v->push_back(osg::Vec3d(x1, y, 0));
+  }
+  osg::ref_ptr<osg::Vec4Array> colour = new osg::Vec4Array;
+  colour->push_back(osg::Vec4(0.50f, 0.53f, 0.57f, 1.0f));
+  osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
+  g->setVertexArray(v);
+  g->setColorArray(colour, osg::Array::BIND_OVERALL);
+  g->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, static_cast<GLsizei>(v->size())));
+  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+  geode->addDrawable(g);
+  geode->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  geode->getOrCreateStateSet()->setAttributeAndModes(new osg::LineWidth(1.0f));
+  geode->setNodeMask(kDecorationMask);
+  return geode;
+}
+
+// Frames the box `bounds` from the 3/4 view direction `toEye` (unit): the
+// smallest distance at which every corner is inside the view frustum.
+std::pair<osg::Vec3d, osg::Vec3d> frame(const osg::BoundingBox& bounds, double aspect) {
+  const osg::Vec3d centre = bounds.center();
+  osg::Vec3d toEye(-0.55, -0.85, 0.72);
+  toEye.normalize();
+  const osg::Vec3d zUp(0, 0, 1);
+  osg::Vec3d right = zUp ^ toEye;  // points to the camera's right
+  right.normalize();
+  const osg::Vec3d up = toEye ^ right;
+  const double tanY = std::tan(osg::DegreesToRadians(kFovY) / 2);
+  const double tanX = tanY * std::max(aspect, 0.1);
+  double distance = 1.0;
+  for (unsigned i = 0; i < 8; ++i) {
+    const osg::Vec3d p = osg::Vec3d(bounds.corner(i)) - centre;
+    const double depth = p * toEye;  // towards the camera
+    distance =
+        std::max({distance, depth + std::abs(p * up) / tanY, depth + std::abs(p * right) / tanX});
+  }
+  distance *= 1.05;  // a margin, so the scene does not touch the border
+  return {centre + toEye * distance, centre};
+}
+
+}  // namespace
+
+struct SceneView::Impl {
+  struct RobotNodes {
+    osg::ref_ptr<osg::Group> group;  // the whole robot: highlight target
+    std::vector<osg::ref_ptr<osg::MatrixTransform>> links;
+  };
+
+  // One OSG geometry per TriangleMesh, shared by every link and object that
+  // shows it, and kept across setScene calls while the mesh lives (a
+  // reloaded scene with the same MeshCache re-uses the simplified copies).
+  struct CachedMesh {
+    std::weak_ptr<const ts::TriangleMesh> mesh;
+    osg::ref_ptr<osg::Geometry> geometry;
+    std::size_t triangles = 0;
+  };
+
+  osg::ref_ptr<osgViewer::Viewer> viewer;
+  osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window;
+  osg::ref_ptr<osgGA::TrackballManipulator> manipulator;
+  osg::ref_ptr<osg::Group> root;
+  osg::ref_ptr<osg::Group> content;  // robots and objects (pickable)
+  osg::ref_ptr<osg::Group> grid;
+  osg::ref_ptr<osg::Geode> trail;
+  osg::ref_ptr<osg::Material> highlightMaterial = makeHighlightMaterial();
+
+  std::shared_ptr<const ts::Scene> scene;
+  std::vector<RobotNodes> robots;
+  std::vector<osg::ref_ptr<osg::MatrixTransform>> objects;
+  std::unordered_map<const osg::Node*, std::string> pickNames;
+  std::map<std::string, osg::ref_ptr<osg::Node>, std::less<>> byName;
+  std::vector<std::string> highlighted;
+  std::vector<osg::ref_ptr<osg::Node>> highlightedNodes;
+  std::unordered_map<const ts::TriangleMesh*, CachedMesh> meshes;
+  std::size_t drawnTriangles = 0;
+  std::vector<ts::Transform> scratch;  // link poses, reused at 60 Hz
+
+  QPointF pressPos;
+  bool leftPressed = false;
+  bool dragged = false;
+  QMetaObject::Connection contextGone;
+
+  Impl() {
+    viewer = new osgViewer::Viewer;
+    window = viewer->setUpViewerAsEmbeddedInWindow(0, 0, 100, 100);
+    viewer->setThreadingModel(osgViewer::ViewerBase::SingleThreaded);
+    // Escape and window-close events must not stop a viewer we embed.
+    viewer->setKeyEventSetsDone(0);
+    viewer->setQuitEventSetsDone(false);
+    window->getEventQueue()->getCurrentEventState()->setMouseYOrientation(
+        osgGA::GUIEventAdapter::Y_INCREASING_DOWNWARDS);
+
+    osg::Camera* camera = viewer->getCamera();
+    camera->setClearColor(osg::Vec4(0.20f, 0.22f, 0.25f, 1.0f));
+
+    root = new osg::Group;
+    content = new osg::Group;
+    content->setNodeMask(kPickableMask);
+    grid = new osg::Group;
+    grid->setNodeMask(kDecorationMask);
+    trail = new osg::Geode;
+    trail->setNodeMask(kDecorationMask);
+    osg::StateSet* trailState = trail->getOrCreateStateSet();
+    trailState->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+    trailState->setAttributeAndModes(new osg::LineWidth(3.0f));
+    root->addChild(grid);
+    root->addChild(content);
+    root->addChild(trail);
+
+    osg::StateSet* rs = root->getOrCreateStateSet();
+    // Mesh scales and link transforms need not be rigid: keep normals unit.
+    rs->setMode(GL_NORMALIZE, osg::StateAttribute::ON);
+    osg::ref_ptr<osg::LightModel> lightModel = new osg::LightModel;
+    lightModel->setAmbientIntensity(osg::Vec4(0.35f, 0.35f, 0.35f, 1.0f));
+    rs->setAttributeAndModes(lightModel);
+    viewer->setSceneData(root);
+
+    manipulator = new osgGA::TrackballManipulator;
+    manipulator->setAutoComputeHomePosition(false);
+    manipulator->setAllowThrow(false);  // no animation after a drag: we render on demand
+    manipulator->setVerticalAxisFixed(true);
+    viewer->setCameraManipulator(manipulator, false);
+    rebuildGrid(osg::BoundingBox());
+  }
+
+  void rebuildGrid(const osg::BoundingBox& bounds) {
+    grid->removeChildren(0, grid->getNumChildren());
+    double x0 = -3, y0 = -3, x1 = 3, y1 = 3;
+    if (bounds.valid()) {
+      x0 = std::min(x0, std::floor(static_cast<double>(bounds.xMin())) - 1);
+      y0 = std::min(y0, std::floor(static_cast<double>(bounds.yMin())) - 1);
+      x1 = std::max(x1, std::ceil(static_cast<double>(bounds.xMax())) + 1);
+      y1 = std::max(y1, std::ceil(static_cast<double>(bounds.yMax())) + 1);
+    }
+    grid->addChild(makeGrid(x0, y0, x1, y1));
+  }
+
+  osg::ref_ptr<osg::Geometry> meshGeometry(const std::shared_ptr<const ts::TriangleMesh>& mesh,
+                                           std::size_t& triangles) {
+    auto it = meshes.find(mesh.get());
+    if (it != meshes.end() && it->second.mesh.lock() == mesh) {
+      triangles = it->second.triangles;
+      return it->second.geometry;
+    }
+    CachedMesh entry{mesh, makeMeshGeometry(*mesh, triangles), 0};
+    entry.triangles = triangles;
+    meshes[mesh.get()] = entry;
+    return entry.geometry;
+  }
+
+  // The drawable of one geometry element, under a transform for its origin
+  // (and the mesh scale) when that is not the identity.
+  osg::ref_ptr<osg::Node> makeVisual(const ts::Geometry& g, const ts::Transform& placement) {
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    osg::Matrixd matrix = toOsg(placement * g.origin);
+    if (const auto* box = std::get_if<ts::Box>(&g.shape)) {
+      geode->addDrawable(new osg::ShapeDrawable(
+          new osg::Box(osg::Vec3(), static_cast<float>(box->size.x),
+                       static_cast<float>(box->size.y), static_cast<float>(box->size.z))));
+    } else if (const auto* cyl = std::get_if<ts::Cylinder>(&g.shape)) {
+      osg::ref_ptr<osg::TessellationHints> hints = new osg::TessellationHints;
+      hints->setDetailRatio(0.6f);
+      geode->addDrawable(
+          new osg::ShapeDrawable(new osg::Cylinder(osg::Vec3(), static_cast<float>(cyl->radius),
+                                                   static_cast<float>(cyl->length)),
+                                 hints));
+    } else if (const auto* sphere = std::get_if<ts::Sphere>(&g.shape)) {
+      osg::ref_ptr<osg::TessellationHints> hints = new osg::TessellationHints;
+      hints->setDetailRatio(0.6f);
+      geode->addDrawable(new osg::ShapeDrawable(
+          new osg::Sphere(osg::Vec3(), static_cast<float>(sphere->radius)), hints));
+    } else if (const auto* ms = std::get_if<ts::MeshShape>(&g.shape)) {
+      if (!ms->mesh) return nullptr;
+      std::size_t triangles = 0;
+      geode->addDrawable(meshGeometry(ms->mesh, triangles));
+      drawnTriangles += triangles;
+      matrix = osg::Matrixd::scale(ms->scale.x, ms->scale.y, ms->scale.z) * matrix;
+    }
+    if (matrix.isIdentity()) return geode;
+    osg::ref_ptr<osg::MatrixTransform> xf = new osg::MatrixTransform(matrix);
+    xf->addChild(geode);
+    return xf;
+  }
+
+  // A link shows its visual elements; one that has none but collides shows
+  // its collision geometry, so that nothing the checker sees is invisible.
+  static const std::vector<ts::Geometry>& shownGeometry(const ts::Link& link) {
+    return link.visuals.empty() ? link.collisions : link.visuals;
+  }
+
+  static osg::ref_ptr<osg::Group> colouredGroup(std::size_t index) {
+    osg::ref_ptr<osg::Group> g = new osg::Group;
+    g->getOrCreateStateSet()->setAttributeAndModes(makeMaterial(kPalette[index % kPalette.size()]));
+    return g;
+  }
+
+  void build(std::shared_ptr<const ts::Scene> s) {
+    content->removeChildren(0, content->getNumChildren());
+    robots.clear();
+    objects.clear();
+    pickNames.clear();
+    byName.clear();
+    highlightedNodes.clear();
+    drawnTriangles = 0;
+    scene = std::move(s);
+    // Forget meshes no scene uses any more.
+    for (auto it = meshes.begin(); it != meshes.end();)
+      it = it->second.mesh.expired() ? meshes.erase(it) : std::next(it);
+    if (!scene) return;
+
+    std::size_t colour = 0;
+    for (const ts::RobotInstance& robot : scene->robots) {
+      osg::ref_ptr<osg::Group> coloured = colouredGroup(colour++);
+      RobotNodes nodes;
+      nodes.group = new osg::Group;
+      coloured->addChild(nodes.group);
+      content->addChild(coloured);
+      byName[robot.name] = nodes.group;
+      if (robot.model) {
+        for (const ts::Link& link : robot.model->links()) {
+          osg::ref_ptr<osg::MatrixTransform> xf = new osg::MatrixTransform;
+          for (const ts::Geometry& g : shownGeometry(link))
+            if (auto node = makeVisual(g, ts::Transform{})) xf->addChild(node);
+          const std::string name = robot.name + "/" + link.name;
+          pickNames[xf.get()] = name;
+          byName[name] = xf;
+          nodes.group->addChild(xf);
+          nodes.links.push_back(xf);
+        }
+      }
+      robots.push_back(std::move(nodes));
+    }
+
+    for (const ts::SceneObject& object : scene->objects) {
+      osg::ref_ptr<osg::Group> coloured = colouredGroup(colour++);
+      osg::ref_ptr<osg::MatrixTransform> xf = new osg::MatrixTransform;
+      coloured->addChild(xf);
+      content->addChild(coloured);
+      bool shown = false;
+      // An object read from a URDF keeps the URDF's visuals in its model;
+      // `geometry` holds the collision shapes.
+      if (object.model) {
+        std::vector<ts::Transform> poses;
+        object.model->forwardKinematics(ts::Transform{}, std::span<const double>{}, poses);
+        const auto& links = object.model->links();
+        for (std::size_t i = 0; i < links.size() && i < poses.size(); ++i)
+          for (const ts::Geometry& g : links[i].visuals)
+            if (auto node = makeVisual(g, poses[i])) {
+              xf->addChild(node);
+              shown = true;
+            }
+      }
+      if (!shown)
+        for (const ts::Geometry& g : object.geometry)
+          if (auto node = makeVisual(g, ts::Transform{})) xf->addChild(node);
+      pickNames[xf.get()] = object.name;
+      byName[object.name] = xf;
+      objects.push_back(xf);
+    }
+
+    apply(ts::SceneState(scene));
+    applyHighlight();
+  }
+
+  [[nodiscard]] bool compatible(const ts::SceneState& state) const {
+    if (!scene) return false;
+    const ts::Scene& other = state.scene();
+    if (&other == scene.get()) return true;
+    if (other.robots.size() != scene->robots.size() ||
+        other.objects.size() != scene->objects.size())
+      return false;
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const auto& m = other.robots[i].model;
+      if (!m || m->links().size() != robots[i].links.size()) return false;
+    }
+    return true;
+  }
+
+  void apply(const ts::SceneState& state) {
+    if (!compatible(state)) return;
+    for (std::size_t r = 0; r < robots.size(); ++r) {
+      if (robots[r].links.empty()) continue;
+      state.linkPoses(static_cast<int>(r), scratch);
+      const std::size_t n = std::min(scratch.size(), robots[r].links.size());
+      for (std::size_t l = 0; l < n; ++l) robots[r].links[l]->setMatrix(toOsg(scratch[l]));
+    }
+    for (std::size_t o = 0; o < objects.size(); ++o)
+      objects[o]->setMatrix(toOsg(state.objectPose(static_cast<int>(o))));
+  }
+
+  void applyHighlight() {
+    for (const auto& node : highlightedNodes)
+      if (osg::StateSet* ss = node->getStateSet())
+        ss->removeAttribute(osg::StateAttribute::MATERIAL);
+    highlightedNodes.clear();
+    for (const std::string& name : highlighted) {
+      auto it = byName.find(name);
+      if (it == byName.end()) continue;
+      // OVERRIDE: a highlighted robot wins over its links' own state.
+      it->second->getOrCreateStateSet()->setAttributeAndModes(
+          highlightMaterial, osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+      highlightedNodes.push_back(it->second);
+    }
+  }
+
+  void setTrail(const std::vector<std::array<double, 3>>& points) {
+    trail->removeDrawables(0, trail->getNumDrawables());
+    if (points.size() < 2) return;
+    osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
+    v->reserve(points.size());
+    for (const auto& p : points) v->push_back(osg::Vec3d(p[0], p[1], p[2]));
+    osg::ref_ptr<osg::Vec4Array> colour = new osg::Vec4Array;
+    colour->push_back(osg::Vec4(1.0f, 0.85f, 0.2f, 1.0f));
+    osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
+    g->setVertexArray(v);
+    g->setColorArray(colour, osg::Array::BIND_OVERALL);
+    g->addPrimitiveSet(new osg::DrawArrays(GL_LINE_STRIP, 0, static_cast<GLsizei>(v->size())));
+    trail->addDrawable(g);
+  }
+
+  [[nodiscard]] osg::BoundingBox contentBounds() const {
+    osg::ComputeBoundsVisitor cbv;
+    content->accept(cbv);
+    osg::BoundingBox box = cbv.getBoundingBox();
+    if (!box.valid() || box.radius() < 1e-6) box.set(-1, -1, 0, 1, 1, 1);
+    return box;
+  }
+
+  // The bounds of the named parts, or of everything when none is known.
+  [[nodiscard]] osg::BoundingBox partBounds(const std::vector<std::string>& names) const {
+    osg::BoundingBox box;
+    for (const std::string& name : names) {
+      auto it = byName.find(name);
+      if (it == byName.end()) continue;
+      // Every named node's parents carry no transform, so the visitor,
+      // which applies the node's own pose, yields world bounds.
+      osg::ComputeBoundsVisitor cbv;
+      it->second->accept(cbv);
+      box.expandBy(cbv.getBoundingBox());
+    }
+    return box.valid() ? box : contentBounds();
+  }
+
+  void home(double aspect, const osg::BoundingBox& bounds) {
+    const auto [eye, centre] = frame(bounds, aspect);
+    manipulator->setHomePosition(eye, centre, osg::Vec3d(0, 0, 1));
+    manipulator->home(0.0);
+  }
+
+  // Deletes OSG's GL objects of our context (which must be current). When
+  // the widget will draw again in a new context, OSG's cache of GL state is
+  // dropped too.
+  void releaseGL(bool reuse) {
+    osg::State* state = window->getState();
+    if (!state) return;
+    root->releaseGLObjects(state);
+    viewer->getCamera()->releaseGLObjects(state);
+    osg::flushAllDeletedGLObjects(state->getContextID());
+    if (reuse) state->reset();
+  }
+};
+
+SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_unique<Impl>()) {
+  setFocusPolicy(Qt::StrongFocus);
+  setMouseTracking(false);
+  setMinimumSize(64, 64);
+}
+
+SceneView::~SceneView() {
+  // OSG deletes its GL objects when the viewer goes: do it while our
+  // context is current, before QOpenGLWidget destroys that context.
+  QObject::disconnect(impl_->contextGone);
+  if (context()) {
+    makeCurrent();
+    impl_->releaseGL(false);
+    impl_.reset();
+    doneCurrent();
+  }
+}
+
+void SceneView::setScene(std::shared_ptr<const tasp::scene::Scene> scene) {
+  impl_->build(std::move(scene));
+  impl_->rebuildGrid(impl_->scene ? impl_->contentBounds() : osg::BoundingBox());
+  resetView();
+}
+
+const std::shared_ptr<const tasp::scene::Scene>& SceneView::scene() const { return impl_->scene; }
+
+void SceneView::setState(const tasp::scene::SceneState& state) {
+  impl_->apply(state);
+  update();
+}
+
+void SceneView::setHighlighted(const std::vector<std::string>& names) {
+  impl_->highlighted = names;
+  impl_->applyHighlight();
+  update();
+}
+
+const std::vector<std::string>& SceneView::highlighted() const { return impl_->highlighted; }
+
+void SceneView::setTrail(const std::vector<std::array<double, 3>>& points) {
+  impl_->setTrail(points);
+  update();
+}
+
+void SceneView::resetView() { focusOn({}); }
+
+void SceneView::focusOn(const std::vector<std::string>& names) {
+  impl_->home(height() > 0 ? static_cast<double>(width()) / height() : 1.0,
+              impl_->partBounds(names));
+  update();
+}
+
+QString SceneView::pickAt(const QPointF& pos) {
+  osg::Camera* camera = impl_->viewer->getCamera();
+  if (!camera->getViewport()) return {};
+  // The camera follows the manipulator only when a frame is drawn; picking
+  // must see the view the user sees now.
+  camera->setViewMatrix(impl_->manipulator->getInverseMatrix());
+  const double dpr = devicePixelRatioF();
+  // OSG window coordinates start at the bottom left.
+  const double x = pos.x() * dpr, y = (height() - pos.y()) * dpr;
+  osg::ref_ptr<osgUtil::LineSegmentIntersector> picker =
+      new osgUtil::LineSegmentIntersector(osgUtil::Intersector::WINDOW, x, y);
+  osgUtil::IntersectionVisitor visitor(picker);
+  visitor.setTraversalMask(kPickableMask);
+  // apply() rather than camera->accept(): the inlined accept() trips GCC
+  // 12's -Wnull-dereference inside std::vector (a false positive).
+  visitor.apply(*camera);
+  if (!picker->containsIntersections()) return {};
+  const osg::NodePath& path = picker->getFirstIntersection().nodePath;
+  for (auto it = path.rbegin(); it != path.rend(); ++it) {
+    auto found = impl_->pickNames.find(*it);
+    if (found != impl_->pickNames.end()) return QString::fromStdString(found->second);
+  }
+  return {};
+}
+
+std::optional<QPointF> SceneView::project(const std::array<double, 3>& world) const {
+  const osg::Camera* camera = impl_->viewer->getCamera();
+  const osg::Matrixd viewProjection =
+      impl_->manipulator->getInverseMatrix() * camera->getProjectionMatrix();
+  const osg::Vec4d clip = osg::Vec4d(world[0], world[1], world[2], 1.0) * viewProjection;
+  if (clip.w() <= 1e-9) return std::nullopt;
+  const double nx = clip.x() / clip.w(), ny = clip.y() / clip.w();
+  return QPointF((nx + 1) / 2 * width(), (1 - ny) / 2 * height());
+}
+
+std::size_t SceneView::drawnMeshTriangles() const { return impl_->drawnTriangles; }
+
+QImage SceneView::grab() { return grabFramebuffer(); }
+
+void SceneView::initializeGL() {
+  // A widget moved to another window gets a new context; OSG must then
+  // re-create its buffers, so they are released with the old context.
+  QObject::disconnect(impl_->contextGone);
+  impl_->contextGone = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+    makeCurrent();
+    impl_->releaseGL(true);
+    doneCurrent();
+  });
+  impl_->viewer->realize();
+}
+
+void SceneView::resizeGL(int w, int h) {
+  const double dpr = devicePixelRatioF();
+  const int pw = std::max(1, static_cast<int>(std::lround(w * dpr)));
+  const int ph = std::max(1, static_cast<int>(std::lround(h * dpr)));
+  impl_->window->resized(0, 0, pw, ph);
+  impl_->window->getEventQueue()->windowResize(0, 0, pw, ph);
+  osg::Camera* camera = impl_->viewer->getCamera();
+  camera->setViewport(0, 0, pw, ph);
+  camera->setProjectionMatrixAsPerspective(kFovY, static_cast<double>(pw) / ph, 0.05, 500.0);
+}
+
+void SceneView::paintGL() {
+  // QOpenGLWidget draws into its own framebuffer object, which changes when
+  // the widget is resized; OSG binds this one back after render-to-texture.
+  impl_->window->setDefaultFboId(defaultFramebufferObject());
+  impl_->viewer->frame();
+}
+
+namespace {
+
+int osgButton(Qt::MouseButton b, Qt::KeyboardModifiers mods) {
+  switch (b) {
+    // Shift+left pans, for touchpads without a middle button.
+    case Qt::LeftButton: return (mods & Qt::ShiftModifier) ? 2 : 1;
+    case Qt::MiddleButton: return 2;
+    case Qt::RightButton: return 3;
+    default: return 0;
+  }
+}
+
+}  // namespace
+
+void SceneView::mousePressEvent(QMouseEvent* event) {
+  const QPointF p = event->position() * devicePixelRatioF();
+  if (event->button() == Qt::LeftButton) {
+    impl_->leftPressed = true;
+    impl_->dragged = false;
+    impl_->pressPos = event->position();
+  }
+  if (int b = osgButton(event->button(), event->modifiers()))
+    impl_->window->getEventQueue()->mouseButtonPress(
+        static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<unsigned>(b));
+  update();
+}
+
+void SceneView::mouseMoveEvent(QMouseEvent* event) {
+  const QPointF p = event->position() * devicePixelRatioF();
+  if (impl_->leftPressed && (event->position() - impl_->pressPos).manhattanLength() > 4)
+    impl_->dragged = true;
+  impl_->window->getEventQueue()->mouseMotion(static_cast<float>(p.x()), static_cast<float>(p.y()));
+  if (event->buttons() != Qt::NoButton) update();
+}
+
+void SceneView::mouseReleaseEvent(QMouseEvent* event) {
+  const QPointF p = event->position() * devicePixelRatioF();
+  if (int b = osgButton(event->button(), event->modifiers()))
+    impl_->window->getEventQueue()->mouseButtonRelease(
+        static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<unsigned>(b));
+  update();
+  if (event->button() == Qt::LeftButton && impl_->leftPressed) {
+    impl_->leftPressed = false;
+    if (!impl_->dragged) Q_EMIT picked(pickAt(event->position()));
+  }
+}
+
+void SceneView::wheelEvent(QWheelEvent* event) {
+  const int dy = event->angleDelta().y();
+  if (dy == 0) return;
+  // Wheel forward zooms in, as in RViz and most CAD tools; OSG's orbit
+  // manipulators zoom out on SCROLL_UP, hence the swap.
+  impl_->window->getEventQueue()->mouseScroll(dy > 0 ? osgGA::GUIEventAdapter::SCROLL_DOWN
+                                                     : osgGA::GUIEventAdapter::SCROLL_UP);
+  event->accept();
+  update();
+}
+
+void SceneView::keyPressEvent(QKeyEvent* event) {
+  // Space returns to the framing view, as in OSG's own viewers.
+  if (event->key() == Qt::Key_Space) {
+    resetView();
+    event->accept();
+    return;
+  }
+  QOpenGLWidget::keyPressEvent(event);
+}
+
+}  // namespace tasp::widgets
