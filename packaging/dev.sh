@@ -13,7 +13,13 @@ case "${1:-}" in
   run)
     cmake --preset release > /dev/null
     cmake --build --preset release
-    # Main job, until the studio exists: the TASP planner on the paper's two
+    # Main job with a display: the studio on the paper's Spot experiment,
+    # planned at once (F5 plans again; the timeline plays it back).
+    if [ -n "${DISPLAY:-}" ] && [ -z "${TASP_HEADLESS:-}" ] &&
+       { ! command -v xdpyinfo > /dev/null || xdpyinfo > /dev/null 2>&1; }; then
+      exec build/release/app/studio/tasp-studio "$root/projects/spot-erase-board/project.yaml" --plan
+    fi
+    # Without a display: the same planner headless, on the paper's two
     # experiments. Spot learns that the open door blocks the board and plans
     # the 14-action plan; the plan is re-checked, written as JSON under
     # build/release/spot-plan and run in simulation with noisy black boxes.
