@@ -15,3 +15,21 @@ function(tasp_gui_test)
   set_tests_properties(${T_NAME} PROPERTIES LABELS gui TIMEOUT 600)
 endfunction()
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/gui-artifacts)
+
+# The 3D scene view (widgets/scene_view.hpp).
+tasp_gui_test(NAME scene_view_test SOURCES scene_view_test.cpp)
+
+# The whole window (app/studio) and the scripted screenshot mode.
+tasp_gui_test(NAME studio_test SOURCES studio_test.cpp LIBS tasp_studio_window)
+target_compile_definitions(studio_test PRIVATE TASP_STUDIO="$<TARGET_FILE:tasp-studio>")
+add_dependencies(studio_test tasp-studio)
+set_tests_properties(studio_test PROPERTIES TIMEOUT 1800)
+
+# The PDDL editor (widgets/src/pddl_editor.cpp).
+tasp_gui_test(NAME pddl_editor_test SOURCES pddl_editor_test.cpp)
+
+# Frame times, open time and UI stalls (docs/benchmarks.md); not a test.
+add_executable(studio_bench studio_bench.cpp)
+set_target_properties(studio_bench PROPERTIES AUTOMOC ON)
+target_link_libraries(studio_bench PRIVATE tasp_studio_window tasp_build_flags)
+target_compile_definitions(studio_bench PRIVATE TASP_PROJECTS="${CMAKE_SOURCE_DIR}/projects")
