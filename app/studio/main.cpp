@@ -2,6 +2,7 @@
 //
 //   tasp-studio [PROJECT]
 //   tasp-studio PROJECT --plan [--time T | --action K] --screenshot F.png [--size WxH]
+//   tasp-studio PROJECT --plan --frames DIR [--from T0] [--to T1] [--fps N] [--video F.mp4]
 //
 // The second form is for documentation images and tests: it opens the
 // project, plans (with --plan), scrubs to time T or the start of action K
@@ -49,15 +50,26 @@ int main(int argc, char** argv) {
   QCommandLineOption sizeOpt("size", "Window size for the screenshot.", "WxH", "1280x800");
   QCommandLineOption viewOnlyOpt("view-only", "Screenshot the 3D view alone.");
   QCommandLineOption darkOpt("dark", "Use the dark theme.");
-  cli.addOptions({planOpt, timeOpt, actionOpt, shotOpt, sizeOpt, viewOnlyOpt, darkOpt});
+  QCommandLineOption trailOpt("trail", "Draw the current action's end-effector trail.");
+  QCommandLineOption framesOpt("frames", "Write PNG frames of the plan into DIR and exit.", "DIR");
+  QCommandLineOption fromOpt("from", "First frame time (seconds).", "T0", "0");
+  QCommandLineOption toOpt("to", "Last frame time (seconds; default: the plan's end).", "T1");
+  QCommandLineOption fpsOpt("fps", "Frames per second of plan time.", "N", "30");
+  QCommandLineOption videoOpt("video", "Also make a video of the frames (needs ffmpeg).", "F");
+  cli.addOptions({planOpt, timeOpt, actionOpt, shotOpt, sizeOpt, viewOnlyOpt, darkOpt, trailOpt,
+                  framesOpt, fromOpt, toOpt, fpsOpt, videoOpt});
   cli.process(app);
 
   const QStringList args = cli.positionalArguments();
-  const bool scripted = cli.isSet(shotOpt);
-  if (scripted && args.isEmpty()) return fail(kInputError, "--screenshot needs a PROJECT");
+  const bool frames = cli.isSet(framesOpt);
+  const bool scripted = cli.isSet(shotOpt) || frames;
+  if (scripted && args.isEmpty())
+    return fail(kInputError, "--screenshot and --frames need a PROJECT");
+  if (frames && !cli.isSet(planOpt)) return fail(kInputError, "--frames needs --plan");
 
   tasp::studio::MainWindow w;
   if (cli.isSet(darkOpt)) w.setDarkTheme(true);
+  if (cli.isSet(trailOpt)) w.setTrailShown(true);
   if (scripted) {
     const QStringList wh = cli.value(sizeOpt).split('x');
     bool okW = false, okH = false;
@@ -100,6 +112,21 @@ int main(int argc, char** argv) {
     QEventLoop wait;
     QTimer::singleShot(20, &wait, &QEventLoop::quit);
     wait.exec();
+  }
+  if (frames) {
+    bool ok0 = true, ok1 = true, okF = true;
+    const double t0 = cli.value(fromOpt).toDouble(&ok0);
+    const double t1 =
+        cli.isSet(toOpt) ? cli.value(toOpt).toDouble(&ok1) : w.timeline()->plan()->duration;
+    const double fps = cli.value(fpsOpt).toDouble(&okF);
+    if (!ok0 || !ok1 || !okF) return fail(kInputError, "--from, --to and --fps take numbers");
+    QString error;
+    const int n = w.exportFrames(cli.value(framesOpt), t0, t1, fps, cli.isSet(viewOnlyOpt),
+                                 cli.value(videoOpt), &error);
+    if (n < 0) return fail(kCannotWrite, error);
+    std::fprintf(stderr, "tasp-studio: wrote %d frames into %s\n", n,
+                 cli.value(framesOpt).toLocal8Bit().constData());
+    return 0;
   }
   const QImage image = cli.isSet(viewOnlyOpt) ? w.sceneView()->grab() : w.grab().toImage();
   const QString out = cli.value(shotOpt);

@@ -23,11 +23,13 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QProcess>
 #include <QPushButton>
 #include <QSaveFile>
 #include <QSettings>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QStyleFactory>
 #include <QTabWidget>
@@ -38,15 +40,20 @@
 #include <QUndoCommand>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "tasp/motion/motion.hpp"
 #include "tasp/project/planner_options.hpp"
+#include "tasp/project/yaml_edit.hpp"
+#include "tasp/scene/scene_file.hpp"
 #include "tasp/skills/envelope.hpp"
 #include "tasp/symbolic/search.hpp"
 #include "tasp/tamp/playback.hpp"
+#include "tasp/widgets/envelope_panel.hpp"
 #include "tasp/widgets/pddl_editor.hpp"
 #include "tasp/widgets/plan_panels.hpp"
+#include "tasp/widgets/scene_panel.hpp"
 #include "tasp/widgets/scene_view.hpp"
 #include "tasp/widgets/timeline.hpp"
 
@@ -257,6 +264,7 @@ void MainWindow::buildPanels() {
   for (QDockWidget* d :
        {dProject, dSettings, dEditors, dInspector, dTimeline, dRefine, dProblems, dLog})
     panelsMenu_->addAction(d->toggleViewAction());
+  buildAuthoring();
 
   statusRun_ = new QLabel(tr("Ready"), this);
   statusBar()->addPermanentWidget(statusRun_, 1);
@@ -278,6 +286,19 @@ void MainWindow::buildActions() {
         QFileDialog::getSaveFileName(this, tr("Screenshot"), "tasp.png", tr("PNG images (*.png)"));
     if (!f.isEmpty() && !view_->grab().save(f))
       QMessageBox::warning(this, tr("Screenshot"), tr("Cannot write %1").arg(f));
+  });
+  file->addAction(tr("Export &Frames..."), this, [this] {
+    if (!plan_) return;
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export Frames to Folder"));
+    if (dir.isEmpty()) return;
+    QString error;
+    const int n = exportFrames(
+        dir, 0, plan_->duration, 30, true,
+        QStandardPaths::findExecutable("ffmpeg").isEmpty() ? QString() : dir + "/plan.mp4", &error);
+    if (n < 0)
+      QMessageBox::warning(this, tr("Export Frames"), error);
+    else
+      statusBar()->showMessage(tr("Wrote %1 frames to %2").arg(n).arg(dir), 5000);
   });
   file->addAction(tr("Export Plan &JSON..."), this, [this] {
     if (!plan_) return;
@@ -326,6 +347,9 @@ void MainWindow::buildActions() {
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addMenu(panelsMenu_);
+  auto* trailAction = view->addAction(tr("End-Effector &Trail"));
+  trailAction->setCheckable(true);
+  connect(trailAction, &QAction::toggled, this, &MainWindow::setTrailShown);
   darkAction_ = view->addAction(tr("&Dark Theme"));
   darkAction_->setCheckable(true);
   connect(darkAction_, &QAction::toggled, this, &MainWindow::setDarkTheme);
@@ -552,6 +576,7 @@ bool MainWindow::openProject(const QString& pathIn) {
   view_->setScene(loaded_->scene);
   view_->setHighlighted({});
   fillProjectTree();
+  resetAuthoring();
   refreshProblems();
   addRecent(path);
   updateTitle();
@@ -941,6 +966,84 @@ void MainWindow::onRunFinished(const widgets::RunOutcome& outcome) {
 void MainWindow::onTime(double t) {
   if (!plan_) return;
   if (auto w = tamp::worldAt(*plan_, t)) view_->setState(*w);
+  const int a = timeline_->currentAction();
+  if (trail_ && a != trailAction_) {
+    trailAction_ = a;
+    view_->setTrail(trailOf(a));
+  }
+}
+
+void MainWindow::setTrailShown(bool on) {
+  trail_ = on;
+  trailAction_ = -1;
+  if (!on) view_->setTrail({});
+  onTime(timeline_->time());
+}
+
+std::vector<std::array<double, 3>> MainWindow::trailOf(int action) const {
+  std::vector<std::array<double, 3>> out;
+  if (!plan_ || !loaded_ || !loaded_->project || action < 0 ||
+      static_cast<std::size_t>(action) >= plan_->actions.size())
+    return out;
+  const auto& a = plan_->actions[static_cast<std::size_t>(action)];
+  const int robot = plan_->robot;
+  const auto& inst = plan_->scene->robots[static_cast<std::size_t>(robot)];
+  // The skill's end effector; else the one of the group its segments move.
+  const scene::EndEffector* ee = nullptr;
+  if (const auto* spec = loaded_->project->findSkillForAction(a.action)) {
+    const auto binding = skills::bindArguments(*spec, a.args);
+    for (const auto* env :
+         {spec->initiation.endEffector ? &*spec->initiation.endEffector : nullptr,
+          spec->termination.endEffector ? &*spec->termination.endEffector : nullptr})
+      if (env && !ee) ee = inst.findEndEffector(skills::endEffectorName(env->endEffector, binding));
+  }
+  for (const auto& s : a.segments)
+    if (!ee && !s.base)
+      for (const auto& e : inst.endEffectors)
+        if (e.group == s.group) ee = &e;
+  if (!ee) return out;
+  const double d = a.end - a.start;
+  const int n = std::clamp(static_cast<int>(d / 0.05), 2, 400);
+  for (int i = 0; i <= n; ++i) {
+    const auto w = tamp::worldAt(*plan_, a.start + d * i / n);
+    if (!w) return {};
+    const auto p = (w->linkPose(robot, ee->link) * ee->tip).translation;
+    out.push_back({p.x, p.y, p.z});
+  }
+  return out;
+}
+
+int MainWindow::exportFrames(const QString& dir, double t0, double t1, double fps, bool viewOnly,
+                             const QString& video, QString* error) {
+  auto fail = [&](const QString& why) {
+    if (error) *error = why;
+    return -1;
+  };
+  if (!plan_) return fail(tr("no plan to export"));
+  if (!(fps > 0) || fps > 240) return fail(tr("fps must be in (0, 240]"));
+  t0 = std::clamp(t0, 0.0, plan_->duration);
+  t1 = std::clamp(t1, t0, plan_->duration);
+  if (!QDir().mkpath(dir)) return fail(tr("cannot create %1").arg(dir));
+  timeline_->pause();
+  const int frames = static_cast<int>(std::floor((t1 - t0) * fps)) + 1;
+  for (int i = 0; i < frames; ++i) {
+    timeline_->setTime(t0 + i / fps);
+    const QImage img = viewOnly ? view_->grab() : grab().toImage();
+    const QString f = QString("%1/frame_%2.png").arg(dir).arg(i, 5, 10, QChar('0'));
+    if (img.isNull() || !img.save(f, "PNG")) return fail(tr("cannot write %1").arg(f));
+  }
+  if (!video.isEmpty()) {
+    const QString ffmpeg = QStandardPaths::findExecutable("ffmpeg");
+    if (ffmpeg.isEmpty()) return fail(tr("ffmpeg is not installed: frames written, no video"));
+    QProcess p;
+    // Even sizes for yuv420p: crop one pixel when the frame is odd-sized.
+    p.start(ffmpeg, {"-y", "-loglevel", "error", "-framerate", QString::number(fps), "-i",
+                     dir + "/frame_%05d.png", "-vf", "crop=trunc(iw/2)*2:trunc(ih/2)*2", "-pix_fmt",
+                     "yuv420p", video});
+    if (!p.waitForFinished(600000) || p.exitCode() != 0)
+      return fail(tr("ffmpeg failed: %1").arg(QString::fromLocal8Bit(p.readAllStandardError())));
+  }
+  return frames;
 }
 
 void MainWindow::showAttempt(int index) {
@@ -1002,6 +1105,162 @@ void MainWindow::showAttempt(int index) {
       }
   }
   attemptDetails_->setHtml(html);
+}
+
+// ------------------------------------------------------------- authoring
+
+void MainWindow::buildAuthoring() {
+  scenePanel_ = new widgets::ScenePanel(this);
+  envelopePanel_ = new widgets::EnvelopePanel(this);
+  auto* dScene = dock(tr("Scene"), "dock.scene", scenePanel_, Qt::LeftDockWidgetArea);
+  auto* dEnvelope = dock(tr("Envelope"), "dock.envelope", envelopePanel_, Qt::LeftDockWidgetArea);
+  if (auto* dProject = findChild<QDockWidget*>("dock.project")) {
+    tabifyDockWidget(dProject, dScene);
+    tabifyDockWidget(dScene, dEnvelope);
+    dProject->raise();
+  }
+  panelsMenu_->addAction(dScene->toggleViewAction());
+  panelsMenu_->addAction(dEnvelope->toggleViewAction());
+
+  authorTimer_ = new QTimer(this);
+  authorTimer_->setSingleShot(true);
+  authorTimer_->setInterval(300);
+  connect(authorTimer_, &QTimer::timeout, this, &MainWindow::reloadEditedDocuments);
+
+  // Selection: a click in 3D or a row of the project tree.
+  connect(view_, &widgets::SceneView::picked, this,
+          [this](const QString& name) { authoringSelect(name, {}); });
+  connect(projectTree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
+    if (!item) return;
+    const QString part = item->data(0, Qt::UserRole + 1).toString();
+    // Skill rows read "Name  (kind, action)" under "Skills".
+    const bool skill = item->parent() && item->parent()->text(0) == tr("Skills");
+    authoringSelect(part, skill ? item->text(0).section("  (", 0, 0) : QString());
+  });
+  // Live: the panel's state in 3D; committed: a text edit of the scene.
+  connect(scenePanel_, &widgets::ScenePanel::stateChanged, this, [this] {
+    if (scenePanel_->state()) view_->setState(*scenePanel_->state());
+  });
+  connect(scenePanel_, &widgets::ScenePanel::editRequested, this,
+          [this](const widgets::DocumentEdit& e) {
+            if (loaded_ && loaded_->project)
+              applyDocumentEdit(
+                  QString::fromStdString(loaded_->project->resolve(loaded_->project->sceneFile)),
+                  e);
+          });
+  connect(view_, &widgets::SceneView::poseDragged, this,
+          [this](const QString& name, double x, double y, double z, double roll, double pitch,
+                 double yaw, bool finished) {
+            scenePanel_->setPose(name, {scene::fromRpy(roll, pitch, yaw), {x, y, z}}, finished);
+          });
+  connect(envelopePanel_, &widgets::EnvelopePanel::overlaysChanged, this,
+          [this] { view_->setOverlays(envelopePanel_->overlays()); });
+  connect(envelopePanel_, &widgets::EnvelopePanel::editRequested, this,
+          [this](const widgets::DocumentEdit& e) { applyDocumentEdit(projectPath_, e); });
+}
+
+void MainWindow::resetAuthoring() {
+  authorScene_ = loaded_ ? loaded_->scene : nullptr;
+  scenePanel_->setScene(authorScene_);
+  scenePanel_->select({});
+  view_->setManipulated({});
+  envelopePanel_->setProject(loaded_, authorScene_);
+  envelopePanel_->selectSkill({});
+  // Edits of the scene or the project file, typed or made by the panels,
+  // reach the panels and the 3D view after a short pause.
+  QStringList files{projectPath_};
+  if (loaded_ && loaded_->project)
+    files << QString::fromStdString(loaded_->project->resolve(loaded_->project->sceneFile));
+  for (const QString& f : files)
+    if (auto* e = editorFor(f))
+      connect(e, &QsciScintilla::textChanged, authorTimer_, qOverload<>(&QTimer::start));
+}
+
+void MainWindow::authoringSelect(const QString& part, const QString& skill) {
+  if (!skill.isEmpty()) {
+    envelopePanel_->selectSkill(skill);
+    if (auto* d = findChild<QDockWidget*>("dock.envelope")) d->raise();
+    return;
+  }
+  scenePanel_->select(part);
+  const QString base = part.section('/', 0, 0);
+  view_->setManipulated(scenePanel_->selected().isEmpty() ? std::string() : base.toStdString());
+}
+
+bool MainWindow::applyDocumentEdit(const QString& file, const widgets::DocumentEdit& edit) {
+  QsciScintilla* e = editorFor(file);
+  if (!e) return false;
+  const QByteArray before = e->text().toUtf8();
+  const auto r = project::replaceYamlValue(
+      std::string_view(before.constData(), static_cast<std::size_t>(before.size())), edit.path,
+      edit.value, edit.insertMissing);
+  if (!r.ok()) {
+    const QString msg = tr("%1: cannot edit %2 in %3: %4")
+                            .arg(edit.summary, QString::fromStdString(project::toString(edit.path)),
+                                 QFileInfo(file).fileName(), QString::fromStdString(r.error));
+    statusBar()->showMessage(msg, 8000);
+    appendLog(msg);
+    return false;
+  }
+  if (r.text == std::string(before.constData(), static_cast<std::size_t>(before.size())))
+    return true;
+  // One undo action in the document's own editor: Edit > Undo there takes
+  // it back like typing. Scintilla counts UTF-8 bytes, as yaml_edit does.
+  e->beginUndoAction();
+  if (e->isUtf8()) {
+    e->SendScintilla(QsciScintilla::SCI_SETTARGETSTART, static_cast<unsigned long>(r.begin));
+    e->SendScintilla(QsciScintilla::SCI_SETTARGETEND, static_cast<unsigned long>(r.end));
+    e->SendScintilla(QsciScintilla::SCI_REPLACETARGET,
+                     static_cast<unsigned long>(r.replacement.size()), r.replacement.c_str());
+  } else {
+    e->selectAll();
+    e->replaceSelectedText(QString::fromUtf8(r.text.data(), static_cast<qsizetype>(r.text.size())));
+  }
+  e->endUndoAction();
+  statusBar()->showMessage(edit.summary, 3000);
+  return true;
+}
+
+void MainWindow::reloadEditedDocuments() {
+  authorTimer_->stop();
+  if (!loaded_ || !loaded_->project) return;
+  const QString scenePath =
+      QString::fromStdString(loaded_->project->resolve(loaded_->project->sceneFile));
+  if (auto* e = editorFor(scenePath)) {
+    auto result =
+        scene::loadSceneFromString(e->text().toStdString(), scenePath.toStdString(),
+                                   QFileInfo(scenePath).absolutePath().toStdString(), meshes_);
+    // A scene with errors (half typed) leaves the last good one in place.
+    if (result.scene) {
+      authorScene_ = result.scene;
+      const QString selected = scenePanel_->selected();
+      scenePanel_->setScene(authorScene_);
+      scenePanel_->select(selected);
+      const scene::SceneState state(authorScene_);
+      // The same robots, links and objects: move them (the camera stays);
+      // otherwise draw the new scene.
+      const auto* shown = view_->scene().get();
+      bool same = shown && shown->robots.size() == authorScene_->robots.size() &&
+                  shown->objects.size() == authorScene_->objects.size();
+      for (std::size_t i = 0; same && i < shown->robots.size(); ++i)
+        same =
+            shown->robots[i].model && authorScene_->robots[i].model &&
+            shown->robots[i].model->links().size() == authorScene_->robots[i].model->links().size();
+      if (same)
+        view_->setState(state);
+      else
+        view_->setScene(authorScene_);
+    }
+  }
+  if (auto* e = editorFor(projectPath_)) {
+    auto fresh = std::make_shared<const project::LoadedProject>(project::loadProjectFromString(
+        e->text().toStdString(), projectPath_.toStdString(), meshes_));
+    if (fresh->project) {
+      const QString skill = envelopePanel_->selectedSkill();
+      envelopePanel_->setProject(fresh, authorScene_);
+      envelopePanel_->selectSkill(skill);
+    }
+  }
 }
 
 }  // namespace tasp::studio

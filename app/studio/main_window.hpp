@@ -8,9 +8,11 @@
 #include <QMainWindow>
 #include <QPointer>
 #include <QStringList>
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "tasp/project/project.hpp"
 #include "tasp/scene/mesh.hpp"
@@ -24,6 +26,7 @@ class QMenu;
 class QPlainTextEdit;
 class QTabWidget;
 class QTextBrowser;
+class QTimer;
 class QTreeWidget;
 class QTreeWidgetItem;
 class QUndoStack;
@@ -35,6 +38,9 @@ class RefinementTree;
 class SceneView;
 class StateInspector;
 class Timeline;
+class ScenePanel;
+class EnvelopePanel;
+struct DocumentEdit;
 }  // namespace tasp::widgets
 
 namespace tasp::studio {
@@ -93,6 +99,30 @@ class MainWindow : public QMainWindow {
   // Problems panel entries as text ("file:line:col: severity: message").
   [[nodiscard]] QStringList problemLines() const;
 
+  // Authoring (scene and envelope editing): the panels, and the path every
+  // form edit takes: one undoable text edit of the document's editor.
+  [[nodiscard]] widgets::ScenePanel* scenePanel() const { return scenePanel_; }
+  [[nodiscard]] widgets::EnvelopePanel* envelopePanel() const { return envelopePanel_; }
+  // Edits one value of a document open in an editor (absolute path) in
+  // place (yaml_edit); false, and a status message, when it cannot.
+  bool applyDocumentEdit(const QString& file, const widgets::DocumentEdit& edit);
+  // Re-reads the scene and project editors' texts into the authoring panels
+  // and the 3D view now, instead of after the edit debounce.
+  void reloadEditedDocuments();
+
+  // The end-effector trail of the current action (the skill's end effector,
+  // else the one of the group that moves), drawn in the 3D view when on.
+  void setTrailShown(bool on);
+  [[nodiscard]] bool trailShown() const { return trail_; }
+  // The trail's points for an action (world positions of the tool frame,
+  // sampled along its segments); empty when it has no end effector.
+  [[nodiscard]] std::vector<std::array<double, 3>> trailOf(int action) const;
+  // Writes PNG frames of [t0, t1] at `fps` into `dir` (frame_00000.png ...)
+  // and, when ffmpeg is installed and `video` is not empty, a video made of
+  // them. Returns the number of frames written, -1 on an error (`error`).
+  int exportFrames(const QString& dir, double t0, double t1, double fps, bool viewOnly,
+                   const QString& video, QString* error);
+
  Q_SIGNALS:
   void runFinished(bool solved);
 
@@ -124,6 +154,9 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void offerRecovery();
   void appendLog(const QString& line);
+  void buildAuthoring();  // the Scene and Envelope docks
+  void resetAuthoring();  // after a project is opened
+  void authoringSelect(const QString& part, const QString& skill);
 
   QString projectPath_;
   std::shared_ptr<const project::LoadedProject> loaded_;
@@ -132,9 +165,15 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const tamp::RefinedPlan> plan_;
   std::shared_ptr<const tamp::RefinementLog> runLog_;
   bool dark_ = false;
+  bool trail_ = false;
+  int trailAction_ = -1;
 
   widgets::SceneView* view_ = nullptr;
   widgets::Timeline* timeline_ = nullptr;
+  widgets::ScenePanel* scenePanel_ = nullptr;
+  widgets::EnvelopePanel* envelopePanel_ = nullptr;
+  QTimer* authorTimer_ = nullptr;                    // debounces reloads after document edits
+  std::shared_ptr<const scene::Scene> authorScene_;  // the scene editor's text, loaded
   widgets::PlanRunner* runner_ = nullptr;
   widgets::StateInspector* inspector_ = nullptr;
   widgets::RefinementTree* refinements_ = nullptr;

@@ -170,6 +170,32 @@ class StudioTest : public QObject {
     QVERIFY(std::find(hl.begin(), hl.end(), "d1/panel") != hl.end());
     const QImage img = w.sceneView()->grab();
     img.save(QString(TASP_ARTIFACTS) + "/studio-spot-failure.png");
+
+    // The trail of the first Pick is the hand's path: it goes somewhere.
+    const auto plan = w.timeline()->plan();
+    int pick = -1;
+    for (std::size_t i = 0; i < plan->actions.size() && pick < 0; ++i)
+      if (plan->actions[i].skill == "Pick") pick = static_cast<int>(i);
+    QVERIFY(pick >= 0);
+    const auto trail = w.trailOf(pick);
+    QVERIFY(trail.size() > 2);
+    double spread = 0;
+    for (const auto& p : trail)
+      spread = std::max(spread, std::hypot(p[0] - trail.front()[0], p[1] - trail.front()[1],
+                                           p[2] - trail.front()[2]));
+    QVERIFY(spread > 0.1);
+    w.timeline()->setAction(pick);
+    const QImage before = w.sceneView()->grab();
+    w.setTrailShown(true);
+    QVERIFY(differingPixels(before, w.sceneView()->grab()) > 20);
+
+    // Frames of a time range.
+    QTemporaryDir frames;
+    QString error;
+    QCOMPARE(w.exportFrames(frames.path(), 1.0, 2.0, 5, true, {}, &error), 6);
+    QCOMPARE(QDir(frames.path()).entryList({"frame_*.png"}).size(), 6);
+    QCOMPARE(w.exportFrames(frames.path(), 1.0, 2.0, -1, true, {}, &error), -1);
+    QVERIFY(error.contains("fps"));
   }
 
   void pddlErrorsAppearInProblemsAndJumpToSource() {
@@ -239,7 +265,7 @@ class StudioTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     const auto actions = w.panelsMenu()->actions();
-    QCOMPARE(actions.size(), 8);
+    QCOMPARE(actions.size(), 10);
     auto* problems = w.findChild<QDockWidget*>("dock.problems");
     QVERIFY(problems);
     for (QAction* a : actions)

@@ -30,3 +30,4 @@ tasp_unit_test(external_skill_test SOURCES external_skill_test.cpp
 target_compile_definitions(external_skill_test PRIVATE
                            TASP_EXAMPLE_SKILL="$<TARGET_FILE:tasp-example-skill>")
 add_dependencies(external_skill_test tasp-example-skill)
+tasp_unit_test(yaml_edit_test SOURCES yaml_edit_test.cpp LIBS tasp::project tasp::scene)

@@ -17,7 +17,9 @@
 #pragma GCC diagnostic ignored "-Wold-style-cast"
 #pragma GCC diagnostic ignored "-Wshadow"
 #pragma GCC diagnostic ignored "-Wpedantic"
+#include <osg/BlendFunc>
 #include <osg/ComputeBoundsVisitor>
+#include <osg/Depth>
 #include <osg/GLObjects>
 #include <osg/Geode>
 #include <osg/Geometry>
@@ -28,6 +30,7 @@
 #include <osg/ShapeDrawable>
 #include <osgGA/TrackballManipulator>
 #include <osgUtil/LineSegmentIntersector>
+#include <osgUtil/PolytopeIntersector>
 #include <osgUtil/SmoothingVisitor>
 #include <osgViewer/Viewer>
 #pragma GCC diagnostic pop
@@ -44,11 +47,13 @@ namespace ts = tasp::scene;
 // iiwa has 16 arm meshes of 26 000 to 43 000 triangles; at 4 000 each the
 // whole bimanual scene stays under 100 000 triangles, about 25 frames a
 // second in Mesa's llvmpipe on one core.
-constexpr std::size_t kMaxMeshTriangles = 4000;
+constexpr std::size_t kMaxMeshTriangles = 2000;
 
 // Node masks: what picking sees, and what it skips (grid, trail).
 constexpr osg::Node::NodeMask kPickableMask = 0x1;
 constexpr osg::Node::NodeMask kDecorationMask = 0x2;
+// The drag handle: picked on its own, before anything else.
+constexpr osg::Node::NodeMask kHandleMask = 0x4;
 
 // Vertical field of view of the camera, degrees.
 constexpr double kFovY = 35.0;
@@ -167,6 +172,114 @@ std::pair<osg::Vec3d, osg::Vec3d> frame(const osg::BoundingBox& bounds, double a
   return {centre + toEye * distance, centre};
 }
 
+// Draws a subtree translucent in one colour: blended, sorted back to front
+// in the transparent bin, and without writing depth so that what is behind
+// it (the object a region surrounds) stays visible.
+void makeTranslucent(osg::StateSet* ss, const std::array<float, 4>& rgba) {
+  osg::ref_ptr<osg::Material> m = new osg::Material;
+  const osg::Vec4 c(rgba[0], rgba[1], rgba[2], rgba[3]);
+  m->setDiffuse(osg::Material::FRONT_AND_BACK, c);
+  m->setAmbient(osg::Material::FRONT_AND_BACK,
+                osg::Vec4(c.r() * 0.5f, c.g() * 0.5f, c.b() * 0.5f, c.a()));
+  m->setEmission(osg::Material::FRONT_AND_BACK,
+                 osg::Vec4(c.r() * 0.25f, c.g() * 0.25f, c.b() * 0.25f, c.a()));
+  // OVERRIDE: the parts a ghost shares with the scene keep their own state.
+  ss->setAttributeAndModes(m, osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+  ss->setMode(GL_BLEND, osg::StateAttribute::ON);
+  ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+  osg::ref_ptr<osg::Depth> depth = new osg::Depth;
+  depth->setWriteMask(false);
+  ss->setAttributeAndModes(depth);
+  ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+}
+
+osg::ref_ptr<osg::Geometry> makeLines(const std::vector<osg::Vec3>& points,
+                                      const std::vector<osg::Vec4>& colours) {
+  osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array(points.begin(), points.end());
+  osg::ref_ptr<osg::Vec4Array> c = new osg::Vec4Array(colours.begin(), colours.end());
+  osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
+  g->setVertexArray(v);
+  g->setColorArray(c, c->size() == 1 ? osg::Array::BIND_OVERALL : osg::Array::BIND_PER_VERTEX);
+  g->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, static_cast<GLsizei>(v->size())));
+  return g;
+}
+
+// A torus around the z axis (a rotation ring of the handle), as triangles
+// so that picking hits it.
+osg::ref_ptr<osg::Geometry> makeRing(float radius, float tube, const osg::Vec4& colour) {
+  constexpr int kAround = 64, kTube = 8;
+  osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
+  for (int i = 0; i < kAround; ++i) {
+    const double a = 2 * osg::PI * i / kAround;
+    for (int j = 0; j < kTube; ++j) {
+      const double b = 2 * osg::PI * j / kTube;
+      const double r = radius + tube * std::cos(b);
+      v->push_back(osg::Vec3d(r * std::cos(a), r * std::sin(a), tube * std::sin(b)));
+    }
+  }
+  osg::ref_ptr<osg::DrawElementsUInt> e = new osg::DrawElementsUInt(GL_TRIANGLES);
+  auto at = [](int i, int j) {
+    return static_cast<unsigned>(((i + kAround) % kAround) * kTube + (j + kTube) % kTube);
+  };
+  for (int i = 0; i < kAround; ++i)
+    for (int j = 0; j < kTube; ++j) {
+      for (unsigned k :
+           {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)})
+        e->push_back(k);
+    }
+  osg::ref_ptr<osg::Vec4Array> c = new osg::Vec4Array;
+  c->push_back(colour);
+  osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
+  g->setVertexArray(v);
+  g->setColorArray(c, osg::Array::BIND_OVERALL);
+  g->addPrimitiveSet(e);
+  return g;
+}
+
+// The drag handle at unit size: arrows along +x, +y, +z, rings about them,
+// red, green and blue. `names` gets each part's pick name.
+osg::ref_ptr<osg::MatrixTransform> makeHandle(
+    std::unordered_map<const osg::Node*, std::string>& names) {
+  osg::ref_ptr<osg::MatrixTransform> handle = new osg::MatrixTransform;
+  handle->setNodeMask(kHandleMask);
+  osg::StateSet* ss = handle->getOrCreateStateSet();
+  ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  // Always on top: a handle hidden inside its object could not be grabbed.
+  ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+  ss->setRenderBinDetails(100, "RenderBin");
+  const std::array<osg::Vec3, 3> axes{osg::Vec3(1, 0, 0), osg::Vec3(0, 1, 0), osg::Vec3(0, 0, 1)};
+  const std::array<osg::Vec4, 3> colours{osg::Vec4(0.95f, 0.25f, 0.2f, 1),
+                                         osg::Vec4(0.3f, 0.9f, 0.3f, 1),
+                                         osg::Vec4(0.3f, 0.5f, 1.0f, 1)};
+  const char* letters = "xyz";
+  for (std::size_t i = 0; i < 3; ++i) {
+    osg::Quat toAxis;
+    toAxis.makeRotate(osg::Vec3(0, 0, 1), axes[i]);
+    osg::ref_ptr<osg::Geode> arrow = new osg::Geode;
+    auto* shaft = new osg::ShapeDrawable(new osg::Cylinder(axes[i] * 0.4f, 0.025f, 0.8f));
+    dynamic_cast<osg::Cylinder*>(shaft->getShape())->setRotation(toAxis);
+    shaft->setColor(colours[i]);
+    // A cone's centre is a quarter of its height above its base.
+    auto* tip = new osg::ShapeDrawable(new osg::Cone(axes[i] * 0.85f, 0.07f, 0.2f));
+    dynamic_cast<osg::Cone*>(tip->getShape())->setRotation(toAxis);
+    tip->setColor(colours[i]);
+    arrow->addDrawable(shaft);
+    arrow->addDrawable(tip);
+    names[arrow.get()] = std::string("t") + letters[i];
+    handle->addChild(arrow);
+
+    osg::ref_ptr<osg::MatrixTransform> ringXf =
+        new osg::MatrixTransform(osg::Matrixd::rotate(toAxis));
+    osg::ref_ptr<osg::Geode> ring = new osg::Geode;
+    ring->addDrawable(makeRing(0.6f, 0.018f, colours[i] * 0.85f));
+    names[ring.get()] = std::string("r") + letters[i];
+    ringXf->addChild(ring);
+    handle->addChild(ringXf);
+  }
+  handle->setNodeMask(0);  // hidden until something is manipulated
+  return handle;
+}
+
 }  // namespace
 
 struct SceneView::Impl {
@@ -204,6 +317,22 @@ struct SceneView::Impl {
   std::size_t drawnTriangles = 0;
   std::vector<ts::Transform> scratch;  // link poses, reused at 60 Hz
 
+  osg::ref_ptr<osg::Group> overlays;  // decoration: never picked
+  std::size_t overlayCount = 0;
+  osg::ref_ptr<osg::MatrixTransform> handle;
+  std::unordered_map<const osg::Node*, std::string> handleNames;
+  std::string manipulated;
+  ts::Transform manipulatedPose;
+  double handleLength = 0.3;
+  std::optional<ts::SceneState> lastState;  // what the view shows, for the handle
+  struct Drag {
+    std::string part;  // "tx" ... "rz"
+    QPointF press;
+    ts::Transform start;
+    double lastAngle = 0, angle = 0;  // rings: accumulated, so turns past pi work
+  };
+  std::optional<Drag> drag;
+
   QPointF pressPos;
   bool leftPressed = false;
   bool dragged = false;
@@ -235,6 +364,11 @@ struct SceneView::Impl {
     root->addChild(grid);
     root->addChild(content);
     root->addChild(trail);
+    overlays = new osg::Group;
+    overlays->setNodeMask(kDecorationMask);
+    root->addChild(overlays);
+    handle = makeHandle(handleNames);
+    root->addChild(handle);
 
     osg::StateSet* rs = root->getOrCreateStateSet();
     // Mesh scales and link transforms need not be rigid: keep normals unit.
@@ -330,6 +464,10 @@ struct SceneView::Impl {
     pickNames.clear();
     byName.clear();
     highlightedNodes.clear();
+    overlays->removeChildren(0, overlays->getNumChildren());
+    overlayCount = 0;
+    drag.reset();
+    lastState.reset();
     drawnTriangles = 0;
     scene = std::move(s);
     // Forget meshes no scene uses any more.
@@ -415,6 +553,132 @@ struct SceneView::Impl {
     }
     for (std::size_t o = 0; o < objects.size(); ++o)
       objects[o]->setMatrix(toOsg(state.objectPose(static_cast<int>(o))));
+    lastState = state;
+    placeHandle();
+  }
+
+  // The world pose of a robot's base or an object in the shown state.
+  [[nodiscard]] std::optional<ts::Transform> partPose(const std::string& name) const {
+    if (!scene || !lastState) return std::nullopt;
+    if (auto r = scene->findRobot(name)) return lastState->basePose(*r);
+    if (auto o = scene->findObject(name)) return lastState->objectPose(*o);
+    return std::nullopt;
+  }
+
+  // The handle sits at the manipulated part's origin, aligned with the
+  // world axes (drags move along and turn about world axes).
+  void placeHandle() {
+    const auto pose = manipulated.empty() ? std::nullopt : partPose(manipulated);
+    if (!pose) {
+      handle->setNodeMask(0);
+      return;
+    }
+    manipulatedPose = *pose;
+    const ts::Vec3 t = pose->translation;
+    handle->setMatrix(osg::Matrixd::scale(handleLength, handleLength, handleLength) *
+                      osg::Matrixd::translate(t.x, t.y, t.z));
+    handle->setNodeMask(kHandleMask);
+  }
+
+  void setManipulated(const std::string& name) {
+    manipulated = name;
+    drag.reset();
+    auto it = byName.find(name);
+    if (it != byName.end()) {
+      // Long enough to grab, short enough not to hide the neighbourhood.
+      osg::ComputeBoundsVisitor cbv;
+      it->second->accept(cbv);
+      const osg::BoundingBox box = cbv.getBoundingBox();
+      const double r = box.valid() ? static_cast<double>(box.radius()) : 0.2;
+      handleLength = std::clamp(r * 1.3, 0.25, 1.2);
+    }
+    placeHandle();
+  }
+
+  // A ghost: the named parts (all when none) drawn where `state` puts
+  // them, sharing the scene's geometry.
+  osg::ref_ptr<osg::Group> makeGhost(const Overlay& o) {
+    osg::ref_ptr<osg::Group> g = new osg::Group;
+    if (!o.state || !compatible(*o.state)) return g;
+    const ts::SceneState& state = *o.state;
+    auto wanted = [&](const std::string& name) {
+      return o.parts.empty() || std::find(o.parts.begin(), o.parts.end(), name) != o.parts.end();
+    };
+    std::vector<ts::Transform> poses;
+    for (std::size_t r = 0; r < robots.size(); ++r) {
+      if (!wanted(scene->robots[r].name)) continue;
+      state.linkPoses(static_cast<int>(r), poses);
+      for (std::size_t l = 0; l < robots[r].links.size() && l < poses.size(); ++l) {
+        osg::ref_ptr<osg::MatrixTransform> xf = new osg::MatrixTransform(toOsg(poses[l]));
+        const auto& src = robots[r].links[l];
+        for (unsigned c = 0; c < src->getNumChildren(); ++c) xf->addChild(src->getChild(c));
+        g->addChild(xf);
+      }
+    }
+    for (std::size_t k = 0; k < objects.size(); ++k) {
+      if (!wanted(scene->objects[k].name)) continue;
+      osg::ref_ptr<osg::MatrixTransform> xf =
+          new osg::MatrixTransform(toOsg(state.objectPose(static_cast<int>(k))));
+      for (unsigned c = 0; c < objects[k]->getNumChildren(); ++c)
+        xf->addChild(objects[k]->getChild(c));
+      g->addChild(xf);
+    }
+    return g;
+  }
+
+  void setOverlays(const std::vector<Overlay>& list) {
+    overlays->removeChildren(0, overlays->getNumChildren());
+    overlayCount = list.size();
+    for (const Overlay& o : list) {
+      const osg::Vec4 opaque(o.rgba[0], o.rgba[1], o.rgba[2], 1.0f);
+      if (o.kind == Overlay::Kind::Ghost) {
+        osg::ref_ptr<osg::Group> ghost = makeGhost(o);
+        makeTranslucent(ghost->getOrCreateStateSet(), o.rgba);
+        overlays->addChild(ghost);
+        continue;
+      }
+      osg::ref_ptr<osg::MatrixTransform> xf = new osg::MatrixTransform(toOsg(o.pose));
+      osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+      xf->addChild(geode);
+      if (o.kind == Overlay::Kind::Box) {
+        const auto sx = static_cast<float>(o.size[0]), sy = static_cast<float>(o.size[1]),
+                   sz = static_cast<float>(o.size[2]);
+        osg::ref_ptr<osg::Geode> fill = new osg::Geode;
+        fill->addDrawable(new osg::ShapeDrawable(new osg::Box(osg::Vec3(), sx, sy, sz)));
+        makeTranslucent(fill->getOrCreateStateSet(), o.rgba);
+        xf->addChild(fill);
+        // Opaque edges: the region's extent reads even where it is faint.
+        std::vector<osg::Vec3> edges;
+        const float hx = sx / 2, hy = sy / 2, hz = sz / 2;
+        for (int a = 0; a < 3; ++a)
+          for (float u : {-1.0f, 1.0f})
+            for (float v : {-1.0f, 1.0f}) {
+              osg::Vec3 p, q;
+              p[a] = -1;
+              q[a] = 1;
+              p[(a + 1) % 3] = q[(a + 1) % 3] = u;
+              p[(a + 2) % 3] = q[(a + 2) % 3] = v;
+              const osg::Vec3 h(hx, hy, hz);
+              edges.push_back(osg::Vec3(p.x() * h.x(), p.y() * h.y(), p.z() * h.z()));
+              edges.push_back(osg::Vec3(q.x() * h.x(), q.y() * h.y(), q.z() * h.z()));
+            }
+        geode->addDrawable(makeLines(edges, {opaque}));
+        geode->getOrCreateStateSet()->setAttributeAndModes(new osg::LineWidth(2.0f));
+      } else {
+        const auto len = static_cast<float>(o.size[0]);
+        geode->addDrawable(makeLines({osg::Vec3(), osg::Vec3(len, 0, 0), osg::Vec3(),
+                                      osg::Vec3(0, len, 0), osg::Vec3(), osg::Vec3(0, 0, len)},
+                                     {osg::Vec4(1, 0.2f, 0.2f, 1), osg::Vec4(1, 0.2f, 0.2f, 1),
+                                      osg::Vec4(0.2f, 1, 0.2f, 1), osg::Vec4(0.2f, 1, 0.2f, 1),
+                                      osg::Vec4(0.3f, 0.5f, 1, 1), osg::Vec4(0.3f, 0.5f, 1, 1)}));
+        geode->getOrCreateStateSet()->setAttributeAndModes(new osg::LineWidth(4.0f));
+        auto* dot = new osg::ShapeDrawable(new osg::Sphere(osg::Vec3(), len * 0.08f));
+        dot->setColor(opaque);
+        geode->addDrawable(dot);
+      }
+      geode->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+      overlays->addChild(xf);
+    }
   }
 
   void applyHighlight() {
@@ -533,6 +797,49 @@ void SceneView::setTrail(const std::vector<std::array<double, 3>>& points) {
   update();
 }
 
+void SceneView::setOverlays(const std::vector<Overlay>& overlays) {
+  impl_->setOverlays(overlays);
+  update();
+}
+
+std::size_t SceneView::overlayCount() const { return impl_->overlayCount; }
+
+void SceneView::setManipulated(const std::string& name) {
+  impl_->setManipulated(name);
+  update();
+}
+
+const std::string& SceneView::manipulated() const { return impl_->manipulated; }
+
+std::optional<std::array<double, 4>> SceneView::handleFrame() const {
+  if (impl_->handle->getNodeMask() == 0) return std::nullopt;
+  const ts::Vec3 t = impl_->manipulatedPose.translation;
+  return std::array<double, 4>{t.x, t.y, t.z, impl_->handleLength};
+}
+
+QString SceneView::handleAt(const QPointF& pos) {
+  if (impl_->handle->getNodeMask() == 0) return {};
+  osg::Camera* camera = impl_->viewer->getCamera();
+  if (!camera->getViewport()) return {};
+  camera->setViewMatrix(impl_->manipulator->getInverseMatrix());
+  const double dpr = devicePixelRatioF();
+  // A small box around the cursor rather than a ray: the arrows are thin.
+  const double x = pos.x() * dpr, y = (height() - pos.y()) * dpr, r = 4 * dpr;
+  osg::ref_ptr<osgUtil::PolytopeIntersector> picker =
+      new osgUtil::PolytopeIntersector(osgUtil::Intersector::WINDOW, x - r, y - r, x + r, y + r);
+  osgUtil::IntersectionVisitor visitor(picker);
+  visitor.setTraversalMask(kHandleMask);
+  visitor.apply(*camera);
+  if (!picker->containsIntersections()) return {};
+  // The intersection nearest the eye: arrows and rings overlap at the centre.
+  for (const auto& hit : picker->getIntersections())
+    for (auto it = hit.nodePath.rbegin(); it != hit.nodePath.rend(); ++it) {
+      auto found = impl_->handleNames.find(*it);
+      if (found != impl_->handleNames.end()) return QString::fromStdString(found->second);
+    }
+  return {};
+}
+
 void SceneView::resetView() { focusOn({}); }
 
 void SceneView::focusOn(const std::vector<std::string>& names) {
@@ -626,6 +933,21 @@ int osgButton(Qt::MouseButton b, Qt::KeyboardModifiers mods) {
 
 void SceneView::mousePressEvent(QMouseEvent* event) {
   const QPointF p = event->position() * devicePixelRatioF();
+  // A press on the handle starts a drag and never reaches the orbit
+  // manipulator; anywhere else the view orbits as before.
+  if (event->button() == Qt::LeftButton && event->modifiers() == Qt::NoModifier) {
+    const QString part = handleAt(event->position());
+    if (!part.isEmpty()) {
+      impl_->drag = Impl::Drag{part.toStdString(), event->position(), impl_->manipulatedPose};
+      if (const auto c =
+              project({impl_->manipulatedPose.translation.x, impl_->manipulatedPose.translation.y,
+                       impl_->manipulatedPose.translation.z}))
+        impl_->drag->lastAngle =
+            std::atan2(-(event->position().y() - c->y()), event->position().x() - c->x());
+      event->accept();
+      return;
+    }
+  }
   if (event->button() == Qt::LeftButton) {
     impl_->leftPressed = true;
     impl_->dragged = false;
@@ -637,7 +959,50 @@ void SceneView::mousePressEvent(QMouseEvent* event) {
   update();
 }
 
+void SceneView::dragTo(const QPointF& pos, bool finished) {
+  Impl::Drag& d = *impl_->drag;
+  ts::Transform pose = d.start;
+  const ts::Vec3 o = d.start.translation;
+  const int index = d.part[1] - 'x';
+  const ts::Vec3 axis{index == 0 ? 1.0 : 0.0, index == 1 ? 1.0 : 0.0, index == 2 ? 1.0 : 0.0};
+  const auto c = project({o.x, o.y, o.z});
+  if (d.part[0] == 't') {
+    // The cursor's travel along the arrow's on-screen direction, scaled to
+    // the arrow's world length.
+    const double len = impl_->handleLength;
+    const ts::Vec3 e = o + len * axis;
+    const auto tip = project({e.x, e.y, e.z});
+    if (c && tip) {
+      const QPointF dir = *tip - *c;
+      const double len2 = QPointF::dotProduct(dir, dir);
+      if (len2 > 4) {
+        const double t = QPointF::dotProduct(pos - d.press, dir) / len2 * len;
+        pose.translation = o + t * axis;
+      }
+    }
+  } else if (c) {
+    // The angle the cursor turned about the handle's centre on screen,
+    // positive about an axis that points at the camera.
+    const double a = std::atan2(-(pos.y() - c->y()), pos.x() - c->x());
+    d.angle += ts::wrapAngle(a - d.lastAngle);
+    d.lastAngle = a;
+    const osg::Vec3d eye = impl_->manipulator->getMatrix().getTrans();
+    const ts::Vec3 toEye{eye.x() - o.x, eye.y() - o.y, eye.z() - o.z};
+    const double sign = ts::dot(axis, toEye) >= 0 ? 1.0 : -1.0;
+    pose.rotation = ts::axisAngle(axis, sign * d.angle) * d.start.rotation;
+  }
+  const auto rpy = ts::toRpy(pose.rotation);
+  const QString name = QString::fromStdString(impl_->manipulated);
+  Q_EMIT poseDragged(name, pose.translation.x, pose.translation.y, pose.translation.z, rpy[0],
+                     rpy[1], rpy[2], finished);
+}
+
 void SceneView::mouseMoveEvent(QMouseEvent* event) {
+  if (impl_->drag) {
+    dragTo(event->position(), false);
+    event->accept();
+    return;
+  }
   const QPointF p = event->position() * devicePixelRatioF();
   if (impl_->leftPressed && (event->position() - impl_->pressPos).manhattanLength() > 4)
     impl_->dragged = true;
@@ -646,6 +1011,13 @@ void SceneView::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void SceneView::mouseReleaseEvent(QMouseEvent* event) {
+  if (impl_->drag && event->button() == Qt::LeftButton) {
+    dragTo(event->position(), true);
+    impl_->drag.reset();
+    event->accept();
+    update();
+    return;
+  }
   const QPointF p = event->position() * devicePixelRatioF();
   if (int b = osgButton(event->button(), event->modifiers()))
     impl_->window->getEventQueue()->mouseButtonRelease(

@@ -29,12 +29,33 @@
 #include <string>
 #include <vector>
 
+#include "tasp/scene/transform.hpp"
+
 namespace tasp::scene {
 class Scene;
 class SceneState;
 }  // namespace tasp::scene
 
 namespace tasp::widgets {
+
+// Something drawn over the scene that is not part of it (envelopes while
+// authoring): never picked, never in the scene's bounds.
+struct Overlay {
+  enum class Kind {
+    Box,    // a translucent box (a base region), `size` its edge lengths
+    Frame,  // RGB axes for x, y, z (a target tool frame), `size[0]` long
+    Ghost,  // the scene's parts as `state` puts them, translucent (a
+            // pre-/post-skill static model: the door at its new angle)
+  };
+  Kind kind = Kind::Box;
+  tasp::scene::Transform pose;  // world pose of the box's centre / the frame
+  std::array<double, 3> size{0.1, 0.1, 0.1};
+  std::array<float, 4> rgba{0.2f, 0.6f, 1.0f, 0.3f};
+  // Ghost: a state of the view's scene (or of a compatible one), and which
+  // robots, furniture or objects to draw in it (by name); none: all.
+  std::shared_ptr<const tasp::scene::SceneState> state;
+  std::vector<std::string> parts;
+};
 
 class SceneView : public QOpenGLWidget {
   Q_OBJECT
@@ -63,6 +84,23 @@ class SceneView : public QOpenGLWidget {
   // A polyline through world points (an end-effector trail); empty hides it.
   void setTrail(const std::vector<std::array<double, 3>>& points);
 
+  // Replaces every overlay; an empty list clears them.
+  void setOverlays(const std::vector<Overlay>& overlays);
+  [[nodiscard]] std::size_t overlayCount() const;
+
+  // Shows a drag handle on the named object, or on a robot's (or piece of
+  // furniture's) base: three arrows that translate along the world axes and
+  // three rings that rotate about them. Dragging it emits poseDragged; the
+  // receiver moves the part (setState), and the handle follows. "" or an
+  // unknown name hides it. Left drags elsewhere still orbit.
+  void setManipulated(const std::string& name);
+  [[nodiscard]] const std::string& manipulated() const;
+  // The handle's part at `pos` ("tx", "ty", "tz", "rx", "ry", "rz") or "".
+  [[nodiscard]] QString handleAt(const QPointF& pos);
+  // World position of the handle's origin and the length of its arrows,
+  // for tests that drag it.
+  [[nodiscard]] std::optional<std::array<double, 4>> handleFrame() const;
+
   // Back to the 3/4 view that frames the whole scene.
   void resetView();
   // The same view direction, framing only the named parts (a robot, the
@@ -87,6 +125,10 @@ class SceneView : public QOpenGLWidget {
   // A left click without drag: the name of what is under the cursor, or ""
   // (see pickAt).
   void picked(QString name);
+  // The handle was dragged: the new world pose of `name` (URDF roll, pitch,
+  // yaw); `finished` on the release that ends the drag.
+  void poseDragged(QString name, double x, double y, double z, double roll, double pitch,
+                   double yaw, bool finished);
 
  protected:
   void initializeGL() override;
@@ -99,6 +141,9 @@ class SceneView : public QOpenGLWidget {
   void keyPressEvent(QKeyEvent* event) override;
 
  private:
+  // One step of a handle drag: emits the pose the cursor at `pos` gives.
+  void dragTo(const QPointF& pos, bool finished);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
