@@ -16,6 +16,7 @@
 #include <cstdio>
 
 #include "main_window.hpp"
+#include "tasp/widgets/plan_panels.hpp"
 #include "tasp/widgets/scene_view.hpp"
 #include "tasp/widgets/timeline.hpp"
 
@@ -51,13 +52,15 @@ int main(int argc, char** argv) {
   QCommandLineOption viewOnlyOpt("view-only", "Screenshot the 3D view alone.");
   QCommandLineOption darkOpt("dark", "Use the dark theme.");
   QCommandLineOption trailOpt("trail", "Draw the current action's end-effector trail.");
+  QCommandLineOption failureOpt("failure",
+                                "Show the first failed refinement attempt (3D and details).");
   QCommandLineOption framesOpt("frames", "Write PNG frames of the plan into DIR and exit.", "DIR");
   QCommandLineOption fromOpt("from", "First frame time (seconds).", "T0", "0");
   QCommandLineOption toOpt("to", "Last frame time (seconds; default: the plan's end).", "T1");
   QCommandLineOption fpsOpt("fps", "Frames per second of plan time.", "N", "30");
   QCommandLineOption videoOpt("video", "Also make a video of the frames (needs ffmpeg).", "F");
   cli.addOptions({planOpt, timeOpt, actionOpt, shotOpt, sizeOpt, viewOnlyOpt, darkOpt, trailOpt,
-                  framesOpt, fromOpt, toOpt, fpsOpt, videoOpt});
+                  failureOpt, framesOpt, fromOpt, toOpt, fpsOpt, videoOpt});
   cli.process(app);
 
   const QStringList args = cli.positionalArguments();
@@ -105,6 +108,8 @@ int main(int argc, char** argv) {
       w.timeline()->setAction(cli.value(actionOpt).toInt() - 1);
     else if (cli.isSet(timeOpt))
       w.timeline()->setTime(cli.value(timeOpt).toDouble());
+    if (cli.isSet(failureOpt) && !w.refinementTree()->selectFirstFailure())
+      std::fprintf(stderr, "tasp-studio: the run had no failed attempt to show\n");
   }
   // Let layouts settle and the 3D view draw a frame at its final size.
   for (int i = 0; i < 5; ++i) {

@@ -352,7 +352,11 @@ void MainWindow::buildActions() {
   connect(trailAction, &QAction::toggled, this, &MainWindow::setTrailShown);
   darkAction_ = view->addAction(tr("&Dark Theme"));
   darkAction_->setCheckable(true);
-  connect(darkAction_, &QAction::toggled, this, &MainWindow::setDarkTheme);
+  // Only the user's choice in the menu is remembered (not --dark).
+  connect(darkAction_, &QAction::triggered, this, [this](bool on) {
+    setDarkTheme(on);
+    QSettings().setValue("window/dark", on);
+  });
   view->addAction(tr("&Reset 3D View"), this, [this] { view_->resetView(); });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -388,7 +392,6 @@ void MainWindow::setDarkTheme(bool dark) {
   QApplication::setPalette(p);
   for (auto& [path, e] : editors_)
     if (auto* pe = qobject_cast<widgets::PddlEditor*>(e.data())) pe->setDarkTheme(dark);
-  QSettings().setValue("window/dark", dark);
 }
 
 // ------------------------------------------------------------- documents
@@ -1074,6 +1077,13 @@ void MainWindow::showAttempt(int index) {
     parts.push_back(c.secondName);
   }
   view_->setHighlighted(parts);
+  // Frame what collided and the robot, wherever the sample put them (the
+  // default view of a big scene may have a wall in front of it).
+  if (!parts.empty()) {
+    std::vector<std::string> focus = parts;
+    if (robot >= 0) focus.push_back(loaded_->scene->robots[static_cast<std::size_t>(robot)].name);
+    view_->focusOn(focus, true);
+  }
 
   QString html =
       QString("<b>%1</b> step %2, %3 sample %4: <b>%5</b>")

@@ -185,6 +185,7 @@ class StudioTest : public QObject {
                                            p[2] - trail.front()[2]));
     QVERIFY(spread > 0.1);
     w.timeline()->setAction(pick);
+    w.sceneView()->resetView();  // showing the failure framed the door
     const QImage before = w.sceneView()->grab();
     w.setTrailShown(true);
     QVERIFY(differingPixels(before, w.sceneView()->grab()) > 20);
@@ -226,6 +227,45 @@ class StudioTest : public QObject {
     QFile f(kProjects + "/spot-erase-board/domain.pddl");
     QVERIFY(f.open(QIODevice::ReadOnly));
     QVERIFY(!f.readAll().contains("frobnicated"));
+  }
+
+  // A project with errors opens anyway: its files in the editors, its
+  // errors in Problems with where they are; Run refuses and says why.
+  void aProjectWithErrorsOpensAndListsThem() {
+    MainWindow w;
+    w.show();
+    const QString bad = QString(TASP_TEST_DATA) + "/projects/bad/wrong-arity.yaml";
+    QVERIFY(w.openProject(bad));
+    QVERIFY(!w.loaded()->ok());
+    QVERIFY(w.editorFor(bad));
+    QVERIFY(w.domainEditor());
+    bool located = false;
+    for (const QString& l : w.problemLines())
+      located = located || (l.contains("wrong-arity.yaml:") && l.contains(": error: "));
+    QVERIFY2(located, qPrintable(w.problemLines().join("\n")));
+    QVERIFY(!w.run());
+    QVERIFY(!w.runner()->running());
+  }
+
+  // A finished run keeps its inputs, seed and settings: re-running it gives
+  // the same plan.
+  void aFinishedRunCanBeRerunExactly() {
+    MainWindow w;
+    w.show();
+    QVERIFY(w.openProject(kProjects + "/bimanual-peanut-butter/project.yaml"));
+    QVERIFY(planAndWait(w));
+    const auto first = *w.runner()->last();
+    QVERIFY(first.result->plan);
+    QVERIFY(!w.setSetting("seed", "99"));  // the form changes; the record does not
+    QSignalSpy done(w.runner(), &tasp::widgets::PlanRunner::finished);
+    QVERIFY(w.runner()->rerun(first.record));
+    QVERIFY(done.wait(600000));
+    const auto second = *w.runner()->last();
+    QCOMPARE(second.record.settings.seed, first.record.settings.seed);
+    QVERIFY(second.result->plan);
+    QCOMPARE(tasp::tamp::refinedPlanJson(*second.result->plan),
+             tasp::tamp::refinedPlanJson(*first.result->plan));
+    QCOMPARE(second.record.number, first.record.number + 1);
   }
 
   void cancellingARunEndsItWithoutAPlan() {

@@ -151,9 +151,11 @@ osg::ref_ptr<osg::Geode> makeGrid(double x0, double y0, double x1, double y1) {
 
 // Frames the box `bounds` from the 3/4 view direction `toEye` (unit): the
 // smallest distance at which every corner is inside the view frustum.
-std::pair<osg::Vec3d, osg::Vec3d> frame(const osg::BoundingBox& bounds, double aspect) {
+std::pair<osg::Vec3d, osg::Vec3d> frame(const osg::BoundingBox& bounds, double aspect,
+                                        bool fromAbove = false) {
   const osg::Vec3d centre = bounds.center();
-  osg::Vec3d toEye(-0.55, -0.85, 0.72);
+  // The 3/4 view; or nearly straight down, which no wall stands in front of.
+  osg::Vec3d toEye = fromAbove ? osg::Vec3d(-0.12, -0.3, 0.95) : osg::Vec3d(-0.55, -0.85, 0.72);
   toEye.normalize();
   const osg::Vec3d zUp(0, 0, 1);
   osg::Vec3d right = zUp ^ toEye;  // points to the camera's right
@@ -734,8 +736,8 @@ struct SceneView::Impl {
     return box.valid() ? box : contentBounds();
   }
 
-  void home(double aspect, const osg::BoundingBox& bounds) {
-    const auto [eye, centre] = frame(bounds, aspect);
+  void home(double aspect, const osg::BoundingBox& bounds, bool fromAbove = false) {
+    const auto [eye, centre] = frame(bounds, aspect, fromAbove);
     manipulator->setHomePosition(eye, centre, osg::Vec3d(0, 0, 1));
     manipulator->home(0.0);
   }
@@ -842,9 +844,9 @@ QString SceneView::handleAt(const QPointF& pos) {
 
 void SceneView::resetView() { focusOn({}); }
 
-void SceneView::focusOn(const std::vector<std::string>& names) {
+void SceneView::focusOn(const std::vector<std::string>& names, bool fromAbove) {
   impl_->home(height() > 0 ? static_cast<double>(width()) / height() : 1.0,
-              impl_->partBounds(names));
+              impl_->partBounds(names), fromAbove);
   update();
 }
 

@@ -105,7 +105,9 @@ class SceneView : public QOpenGLWidget {
   void resetView();
   // The same view direction, framing only the named parts (a robot, the
   // colliding links of a failure); the whole scene when none is known.
-  void focusOn(const std::vector<std::string>& names);
+  // `fromAbove`: looking nearly straight down instead, so that walls in a
+  // building do not hide what is framed.
+  void focusOn(const std::vector<std::string>& names, bool fromAbove = false);
 
   // The part drawn at `pos` (widget coordinates): "robot/link", an object
   // name, or "" for nothing (the grid and the trail are never picked).
