@@ -15,6 +15,8 @@
 #include <QUndoStack>
 #include <QtTest>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 
 #include "main_window.hpp"
 #include "tasp/skills/envelope.hpp"
@@ -29,6 +31,7 @@ using tasp::studio::MainWindow;
 namespace {
 
 const QString kProjects = TASP_PROJECTS;
+const QString kUnsavedNote = "\n; unsaved note\n";
 
 // Pixels that differ noticeably between two images of the same size.
 int differingPixels(const QImage& a, const QImage& b) {
@@ -318,8 +321,8 @@ class StudioTest : public QObject {
       }
   }
 
-  // Autosave and recovery: a window that goes away without closing (as a
-  // crash would) leaves its autosaved copy; the next one offers it back.
+  // Autosave and recovery: a studio killed with unsaved work leaves its
+  // autosaved copy; the next one offers it back.
   void unsavedWorkIsRecoveredAfterACrash() {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
@@ -330,18 +333,23 @@ class StudioTest : public QObject {
     for (const QString& f : QDir(src + "/paths").entryList(QDir::Files))
       QFile::copy(src + "/paths/" + f, dir.filePath("paths/" + f));
     const QString project = dir.filePath("project.yaml");
-    QString edited;
-    {
-      auto* w = new MainWindow;
-      QVERIFY(w->openProject(project));
-      auto* d = w->domainEditor();
-      QVERIFY(d);
-      d->append("\n; unsaved note\n");
-      edited = d->text();
-      w->autosave();  // what the 30 s timer does
-      // Gone without closeEvent: nothing asked, nothing saved.
-      delete w;
-    }
+    QFile original(dir.filePath("domain.pddl"));
+    QVERIFY(original.open(QIODevice::ReadOnly));
+    const QString edited = QString::fromUtf8(original.readAll()) + kUnsavedNote;
+    original.close();
+    // A studio in another process edits the domain, autosaves, and is
+    // killed (SIGKILL: no closeEvent, no destructors, nothing flushed).
+    QProcess child;
+    child.start(QCoreApplication::applicationFilePath(), {"--crash-child", project});
+    QVERIFY(child.waitForStarted());
+    QByteArray said;
+    while (!said.contains("autosaved") && child.state() == QProcess::Running &&
+           child.waitForReadyRead(120000))
+      said += child.readAllStandardOutput();
+    QVERIFY2(said.contains("autosaved"), said.constData());
+    child.kill();
+    QVERIFY(child.waitForFinished(60000));
+    QCOMPARE(child.exitStatus(), QProcess::CrashExit);
     qputenv("TASP_STUDIO_RECOVER", "yes");
     MainWindow w2;
     QVERIFY(w2.openProject(project));
@@ -375,5 +383,28 @@ class StudioTest : public QObject {
   }
 };
 
-QTEST_MAIN(StudioTest)
+// `studio_test --crash-child PROJECT`: the process the recovery test kills.
+// It opens the project, makes an unsaved edit, autosaves, says so, and waits.
+int crashChild(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QStandardPaths::setTestModeEnabled(true);
+  MainWindow w;
+  w.show();
+  if (!w.openProject(QString::fromLocal8Bit(argv[2])) || !w.domainEditor()) return 2;
+  w.domainEditor()->append(kUnsavedNote);
+  w.autosave();
+  std::printf("autosaved\n");
+  std::fflush(stdout);
+  return QApplication::exec();
+}
+
+int main(int argc, char** argv) {
+  if (argc == 3 && std::strcmp(argv[1], "--crash-child") == 0) return crashChild(argc, argv);
+  QApplication app(argc, argv);
+  app.setAttribute(Qt::AA_Use96Dpi, true);
+  StudioTest test;
+  QTEST_SET_MAIN_SOURCE_PATH
+  return QTest::qExec(&test, argc, argv);
+}
+
 #include "studio_test.moc"

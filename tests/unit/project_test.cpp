@@ -1080,3 +1080,37 @@ TEST(PlannerOptions, RefusesValuesTheProjectFileWouldRefuse) {
   ASSERT_TRUE(unknown);
   EXPECT_NE(unknown->find("unknown planner setting"), std::string::npos);
 }
+
+// The envelope and the PDDL action must agree on types: a parameter the
+// envelope attaches must only admit movable objects, one it moves as
+// furniture only articulated furniture; located at the envelope's key.
+TEST(ProjectDiagnostics, EnvelopeRolesAgreeWithTheActionsTypes) {
+  std::string text = readFile(kMini / "project.yaml");
+  const std::string attach = "termination: {attach: ?i}";
+  const std::string furniture = "furniture: [{furniture: ?d, joint: hinge";
+  ASSERT_NE(text.find(attach), std::string::npos);
+  ASSERT_NE(text.find(furniture), std::string::npos);
+  text.replace(text.find(attach), attach.size(), "termination: {attach: ?s}");
+  text.replace(text.find(furniture), furniture.size(), "furniture: [{furniture: ?r, joint: hinge");
+  LoadedProject r = loadText(text);
+  const std::string all = r.diagnostics.formatAll();
+  auto find = [&](std::string_view needle) -> const Diagnostic* {
+    for (const Diagnostic& d : r.diagnostics.all())
+      if (d.message.find(needle) != std::string::npos) return &d;
+    return nullptr;
+  };
+  const Diagnostic* movable = find("needs a movable object");
+  ASSERT_NE(movable, nullptr) << all;
+  EXPECT_NE(movable->message.find("`attach: ?s` of skill `Pick`"), std::string::npos)
+      << movable->message;
+  EXPECT_NE(movable->message.find("`f1`"), std::string::npos) << movable->message;
+  EXPECT_EQ(movable->file, kMiniProject);
+  EXPECT_GT(movable->range.begin.line, 0u);
+  const Diagnostic* furn = find("needs articulated furniture");
+  ASSERT_NE(furn, nullptr) << all;
+  EXPECT_NE(furn->message.find("`spot`"), std::string::npos) << furn->message;
+  // The fixture as shipped has no such disagreement.
+  LoadedProject ok = loadText(readFile(kMini / "project.yaml"));
+  for (const Diagnostic& d : ok.diagnostics.all())
+    EXPECT_EQ(d.message.find("needs a"), std::string::npos) << d.message;
+}

@@ -128,6 +128,7 @@ class ProjectLoader {
         for (const Value& item : *items) skill(item);
 
     crossCheckObjects(sceneFile);
+    crossCheckRoles();
     actionsWithoutSkill();
     obstructionPredicate(top->get("obstruction_predicate"));
   }
@@ -273,12 +274,28 @@ class ProjectLoader {
   // ---- skills ----------------------------------------------------------------
 
   // A parameter an envelope part names: must be one of the skill's.
-  std::string paramRef(const Value& v, const SkillSpec& s, const std::string& label) {
+  // What an envelope uses a parameter as; checked against the PDDL types
+  // of the action's parameter once the problem and scene are loaded.
+  enum class Role { Any, Region, EndEffector, Movable, Furniture };
+  struct RoleUse {
+    std::size_t skill = 0;  // index in p_->skills (the skill being read)
+    std::string param, key;
+    Role role = Role::Any;
+    YAML::Mark mark;
+  };
+
+  std::string paramRef(const Value& v, const SkillSpec& s, const std::string& label,
+                       Role role = Role::Any) {
     auto n = r_.name(v);
     if (!n) return "";
     if (std::find(s.parameters.begin(), s.parameters.end(), *n) == s.parameters.end())
       r_.error(v.mark, tasp::quoted(*n) + " is not a parameter of " + label +
                            " (parameters: " + listOrNone(s.parameters) + ")");
+    else if (role != Role::Any) {
+      std::string key = v.name;  // "`attach`": the key as messages quote it
+      key.erase(std::remove(key.begin(), key.end(), '`'), key.end());
+      roleUses_.push_back({p_->skills.size(), *n, key, role, v.mark});
+    }
     return *n;
   }
 
@@ -313,7 +330,7 @@ class ProjectLoader {
       if (auto d = r_.number(*x)) b.yaw = *d;
     if (const Value* x = f->get("yaw_tolerance"))
       if (auto d = r_.nonNegative(*x)) b.yawTolerance = *d;
-    if (const Value* x = f->get("within")) b.within = paramRef(*x, s, label);
+    if (const Value* x = f->get("within")) b.within = paramRef(*x, s, label, Role::Region);
     return b;
   }
 
@@ -325,7 +342,8 @@ class ProjectLoader {
     e.where = rangeOf(v.mark);
     if (const Value* x = f->get("name")) {
       if (auto n = r_.name(*x); n && !n->empty() && (*n)[0] == '?') {
-        e.endEffector = paramRef(*x, s, label);  // bound to an end effector by the action
+        e.endEffector =
+            paramRef(*x, s, label, Role::EndEffector);  // bound to an end effector by the action
       } else if (n) {
         e.endEffector = *n;
         if (robot_ && !robot_->findEndEffector(*n)) {
@@ -360,7 +378,7 @@ class ProjectLoader {
     skills::InitiationEnvelope& in = s.initiation;
     if (const Value* x = f->get("base")) in.base = base(*x, s, label);
     if (const Value* x = f->get("end_effector")) in.endEffector = endEffector(*x, s, label);
-    if (const Value* x = f->get("holding")) in.holding = paramRef(*x, s, label);
+    if (const Value* x = f->get("holding")) in.holding = paramRef(*x, s, label, Role::Movable);
     if (const Value* x = f->get("hand_empty"))
       if (auto b = r_.boolean(*x)) in.handEmpty = *b;
     if (const Value* x = f->get("gripper_opening"))
@@ -390,7 +408,7 @@ class ProjectLoader {
           ok = false;
         }
       }
-      if (furniture) c.furniture = paramRef(*furniture, s, label);
+      if (furniture) c.furniture = paramRef(*furniture, s, label, Role::Furniture);
       if (joint) {
         auto j = r_.name(*joint);
         ok = ok && j.has_value();
@@ -459,8 +477,8 @@ class ProjectLoader {
     if (const Value* x = f->get("base")) t.base = base(*x, s, label);
     if (const Value* x = f->get("end_effector")) t.endEffector = endEffector(*x, s, label);
     if (const Value* x = f->get("furniture")) furnitureChanges(*x, s, label, action);
-    if (const Value* x = f->get("attach")) t.attach = paramRef(*x, s, label);
-    if (const Value* x = f->get("detach")) t.detach = paramRef(*x, s, label);
+    if (const Value* x = f->get("attach")) t.attach = paramRef(*x, s, label, Role::Movable);
+    if (const Value* x = f->get("detach")) t.detach = paramRef(*x, s, label, Role::Movable);
     if (const Fields::Entry* x = f->find("place_on")) {
       t.placeOn = paramRef(x->value, s, label);
       if (!f->find("detach"))
@@ -683,6 +701,63 @@ class ProjectLoader {
            (robot_ && robot_->findEndEffector(name));
   }
 
+  // An envelope and its PDDL action must agree on what a parameter can be:
+  // every object the action's parameter type admits must be able to play
+  // the part the envelope gives it (furniture with joints, a movable
+  // object, an end effector, a region).
+  void crossCheckRoles() {
+    if (!out_.scene || !out_.domain || !out_.problem) return;
+    const pddl::ObjectTable objects(*out_.domain, &*out_.problem);
+    const scene::Scene& sc = *out_.scene;
+    for (const RoleUse& u : roleUses_) {
+      if (u.skill >= p_->skills.size()) continue;
+      const SkillSpec& s = p_->skills[u.skill];
+      const pddl::ActionDecl* action = nullptr;
+      for (const auto& a : out_.domain->actions)
+        if (a.name.text == s.action) action = &a;
+      const auto it = std::find(s.parameters.begin(), s.parameters.end(), u.param);
+      if (!action || it == s.parameters.end()) continue;
+      const auto index = static_cast<std::size_t>(it - s.parameters.begin());
+      if (index >= action->params.size()) continue;
+      const pddl::TypedName& param = action->params[index];
+      auto plays = [&](const std::string& o) {
+        switch (u.role) {
+          case Role::Region: return sc.findRegion(o) != nullptr;
+          case Role::EndEffector: return robot_ && robot_->findEndEffector(o) != nullptr;
+          case Role::Movable: {
+            auto oi = sc.findObject(o);
+            return oi && sc.objects[static_cast<std::size_t>(*oi)].movable;
+          }
+          case Role::Furniture: {
+            auto ri = sc.findRobot(o);
+            return ri && sc.robots[static_cast<std::size_t>(*ri)].articulated;
+          }
+          case Role::Any: return true;
+        }
+        return true;
+      };
+      const char* part = u.role == Role::Region        ? "a region"
+                         : u.role == Role::EndEffector ? "an end effector of the robot"
+                         : u.role == Role::Movable     ? "a movable object"
+                                                       : "articulated furniture";
+      std::vector<std::string> misfits;
+      for (const std::string& o : objects.objectsFitting(param.types))
+        if (isSceneEntity(o) && !plays(o)) misfits.push_back(o);  // non-entities: reported above
+      if (misfits.empty()) continue;
+      std::string typeText;
+      for (const auto& t : param.types) typeText += (typeText.empty() ? "" : " or ") + t.text;
+      if (typeText.empty()) typeText = "object";
+      std::string names;
+      for (std::size_t i = 0; i < misfits.size() && i < 3; ++i)
+        names += (i ? ", " : "") + tasp::quoted(misfits[i]);
+      if (misfits.size() > 3) names += " and " + std::to_string(misfits.size() - 3) + " more";
+      r_.error(u.mark, "`" + u.key + ": " + u.param + "` of skill " + tasp::quoted(s.name) +
+                           " needs " + part + ", but action " + tasp::quoted(action->name.text) +
+                           " types " + u.param + " as `" + typeText + "`, which admits " + names +
+                           " (not " + part + " of " + sceneLabel() + ")");
+    }
+  }
+
   void crossCheckObjects(const Value* sceneValue) {
     if (!out_.scene || !out_.domain) return;
     const std::string tail =
@@ -738,6 +813,7 @@ class ProjectLoader {
   Project* p_ = nullptr;
   YAML::Mark rootMark_;
   pddl::ObjectTable objects_;
+  std::vector<RoleUse> roleUses_;
   const scene::RobotInstance* robot_ = nullptr;
   std::map<std::string, YAML::Mark, std::less<>> skillNames_;
   std::map<std::string, std::pair<std::string, YAML::Mark>, std::less<>> boundActions_;
