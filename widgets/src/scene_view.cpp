@@ -375,6 +375,11 @@ struct SceneView::Impl {
     osg::StateSet* rs = root->getOrCreateStateSet();
     // Mesh scales and link transforms need not be rigid: keep normals unit.
     rs->setMode(GL_NORMALIZE, osg::StateAttribute::ON);
+    // Robots, furniture and objects are closed solids whose back faces are
+    // never seen; not rasterising them took the dual-iiwa view at 1280x800
+    // from 50 to 60 frames/s under Mesa's software renderer
+    // (tests/studio/studio_bench). Overlays are outside `content`.
+    content->getOrCreateStateSet()->setMode(GL_CULL_FACE, osg::StateAttribute::ON);
     osg::ref_ptr<osg::LightModel> lightModel = new osg::LightModel;
     lightModel->setAmbientIntensity(osg::Vec4(0.35f, 0.35f, 0.35f, 1.0f));
     rs->setAttributeAndModes(lightModel);
