@@ -15,6 +15,7 @@
 #include <QtTest>
 #include <cmath>
 
+#include "image_compare.hpp"
 #include "main_window.hpp"
 #include "tasp/widgets/envelope_panel.hpp"
 #include "tasp/widgets/scene_panel.hpp"
@@ -24,19 +25,7 @@ using tasp::studio::MainWindow;
 
 namespace {
 
-int differingPixels(const QImage& a, const QImage& b) {
-  if (a.size() != b.size()) return a.width() * a.height();
-  int n = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x) {
-      const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
-      if (std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) +
-              std::abs(p.blue() - q.blue()) >
-          30)
-        ++n;
-    }
-  return n;
-}
+using tasp::guitest::differingPixels;
 
 // The text with [begin, end) of `a` cut out must equal `b` with the same
 // prefix and suffix cut out: the two differ only in one place, and that

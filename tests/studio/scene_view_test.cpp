@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "image_compare.hpp"
 #include "tasp/scene/scene_file.hpp"
 #include "tasp/widgets/scene_view.hpp"
 
@@ -40,19 +41,7 @@ int distinctColours(const QImage& image) {
   return static_cast<int>(colours.size());
 }
 
-int differingPixels(const QImage& a, const QImage& b) {
-  if (a.size() != b.size()) return a.width() * a.height();
-  int n = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x) {
-      const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
-      if (std::abs(qRed(p) - qRed(q)) + std::abs(qGreen(p) - qGreen(q)) +
-              std::abs(qBlue(p) - qBlue(q)) >
-          30)
-        ++n;
-    }
-  return n;
-}
+using tasp::guitest::differingPixels;
 
 // The highlight colour: strongly red, little green or blue.
 int redPixels(const QImage& image) {

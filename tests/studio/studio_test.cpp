@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "image_compare.hpp"
 #include "main_window.hpp"
 #include "tasp/skills/envelope.hpp"
 #include "tasp/tamp/playback.hpp"
@@ -33,20 +34,7 @@ namespace {
 const QString kProjects = TASP_PROJECTS;
 const QString kUnsavedNote = "\n; unsaved note\n";
 
-// Pixels that differ noticeably between two images of the same size.
-int differingPixels(const QImage& a, const QImage& b) {
-  if (a.size() != b.size()) return a.width() * a.height();
-  int n = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x) {
-      const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
-      if (std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) +
-              std::abs(p.blue() - q.blue()) >
-          30)
-        ++n;
-    }
-  return n;
-}
+using tasp::guitest::differingPixels;
 
 // Red-dominant pixels (the highlight colour) within `r` pixels of `c`.
 int redPixelsNear(const QImage& img, QPointF c, int r) {

@@ -46,18 +46,13 @@ const QStringList kDomainSections{":requirements", ":types",     ":constants",
 const QStringList kProblemSections{":domain", ":requirements", ":objects",
                                    ":init",   ":goal",         ":metric"};
 const QStringList kActionKeys{":parameters", ":precondition", ":effect"};
-// What core/pddl supports (ast.hpp); offering more would invite errors.
-const QStringList kRequirements{":strips",
-                                ":typing",
-                                ":negative-preconditions",
-                                ":disjunctive-preconditions",
-                                ":equality",
-                                ":existential-preconditions",
-                                ":universal-preconditions",
-                                ":quantified-preconditions",
-                                ":conditional-effects",
-                                ":adl",
-                                ":action-costs"};
+// What core/pddl's parser accepts; offering more would invite errors.
+QStringList requirementWords() {
+  QStringList out;
+  for (const std::string& r : pddl::supportedRequirements()) out << QString::fromStdString(r);
+  return out;
+}
+const QStringList kRequirements = requirementWords();
 const QStringList kFormulaWords{"and",    "or",   "not",      "imply", "forall",
                                 "exists", "when", "increase", "="};
 

@@ -38,21 +38,6 @@ std::string shape(const SExpr& e) {
   return "a list";
 }
 
-const std::vector<std::string>& supportedRequirements() {
-  static const std::vector<std::string> r = {":strips",
-                                             ":typing",
-                                             ":negative-preconditions",
-                                             ":disjunctive-preconditions",
-                                             ":equality",
-                                             ":existential-preconditions",
-                                             ":universal-preconditions",
-                                             ":quantified-preconditions",
-                                             ":conditional-effects",
-                                             ":adl",
-                                             ":action-costs"};
-  return r;
-}
-
 struct Unsupported {
   const char* requirement;
   const char* what;
@@ -717,6 +702,21 @@ std::optional<std::string> readFile(const std::string& path, Diagnostics& diags)
     return std::nullopt;
   }
   return ss.str();
+}
+
+const std::vector<std::string>& supportedRequirements() {
+  static const std::vector<std::string> r = {":strips",
+                                             ":typing",
+                                             ":negative-preconditions",
+                                             ":disjunctive-preconditions",
+                                             ":equality",
+                                             ":existential-preconditions",
+                                             ":universal-preconditions",
+                                             ":quantified-preconditions",
+                                             ":conditional-effects",
+                                             ":adl",
+                                             ":action-costs"};
+  return r;
 }
 
 }  // namespace tasp::pddl

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "tasp/common/diagnostics.hpp"
 #include "tasp/pddl/ast.hpp"
@@ -25,6 +26,10 @@ std::optional<Domain> parseDomain(std::string_view text, const std::string& file
                                   Diagnostics& diags);
 std::optional<Problem> parseProblem(std::string_view text, const std::string& file,
                                     Diagnostics& diags);
+
+// The `:requirements` flags the parser accepts (lower case, with the
+// colon); editors offer these and no others.
+const std::vector<std::string>& supportedRequirements();
 
 // Reads a whole file; on failure reports `file: error: cannot read ...`.
 std::optional<std::string> readFile(const std::string& path, Diagnostics& diags);
