@@ -164,7 +164,10 @@ QDockWidget* MainWindow::dock(const QString& title, const QString& objectName, Q
 void MainWindow::buildPanels() {
   view_ = new widgets::SceneView(this);
   view_->setMinimumSize(320, 240);
-  setCentralWidget(view_);
+  // The 3D view is a panel like the others (it can be moved, floated onto a
+  // second screen or closed), so the window has no central widget and the
+  // dock areas share all of it.
+  setDockNestingEnabled(true);
   connect(view_, &widgets::SceneView::picked, this, [this](const QString& name) {
     view_->setHighlighted(name.isEmpty() ? std::vector<std::string>{}
                                          : std::vector<std::string>{name.toStdString()});
@@ -239,8 +242,10 @@ void MainWindow::buildPanels() {
   log_->setMaximumBlockCount(20000);
 
   auto* dProject = dock(tr("Project"), "dock.project", projectTree_, Qt::LeftDockWidgetArea);
+  auto* dView = dock(tr("3D View"), "dock.view", view_, Qt::RightDockWidgetArea);
   auto* dSettings = dock(tr("Planner"), "dock.planner", settingsPanel_, Qt::LeftDockWidgetArea);
   auto* dEditors = dock(tr("Editors"), "dock.editors", tabs_, Qt::RightDockWidgetArea);
+  splitDockWidget(dView, dEditors, Qt::Horizontal);
   auto* dInspector = dock(tr("State"), "dock.state", inspector_, Qt::RightDockWidgetArea);
   auto* dTimeline = dock(tr("Timeline"), "dock.timeline", timeline_, Qt::BottomDockWidgetArea);
   auto* dRefine =
@@ -257,12 +262,15 @@ void MainWindow::buildPanels() {
   // One bottom row: the timeline beside the refinement/problems/log tabs,
   // so the 3D view keeps most of the window.
   splitDockWidget(dTimeline, dRefine, Qt::Horizontal);
-  resizeDocks({dProject, dEditors}, {240, 440}, Qt::Horizontal);
+  resizeDocks({dProject, dView, dEditors}, {240, 600, 440}, Qt::Horizontal);
   resizeDocks({dTimeline, dRefine}, {720, 560}, Qt::Horizontal);
-  resizeDocks({dTimeline}, {190}, Qt::Vertical);
+  // Without a central widget nothing takes the slack: give the top row (the
+  // 3D view) the height, the bottom row what the timeline needs.
+  resizeDocks({dView, dEditors, dProject, dTimeline, dRefine}, {600, 600, 600, 200, 200},
+              Qt::Vertical);
   panelsMenu_ = new QMenu(tr("&Panels"), this);
   for (QDockWidget* d :
-       {dProject, dSettings, dEditors, dInspector, dTimeline, dRefine, dProblems, dLog})
+       {dView, dProject, dSettings, dEditors, dInspector, dTimeline, dRefine, dProblems, dLog})
     panelsMenu_->addAction(d->toggleViewAction());
   buildAuthoring();
 

@@ -8,6 +8,7 @@
 #include <QMenu>
 #include <QPlainTextEdit>
 #include <QProcess>
+#include <QSet>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -296,7 +297,24 @@ class StudioTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     const auto actions = w.panelsMenu()->actions();
-    QCOMPARE(actions.size(), 10);
+    QCOMPARE(actions.size(), 11);
+    // The 3D view is a panel too: floated into its own window it still draws.
+    QVERIFY(w.openProject(kProjects + "/panda-sussman/project.yaml"));
+    auto* view = w.findChild<QDockWidget*>("dock.view");
+    QVERIFY(view);
+    const QImage docked = w.sceneView()->grab();
+    view->setFloating(true);
+    QVERIFY(QTest::qWaitForWindowExposed(view));
+    const QImage floating = w.sceneView()->grab();
+    QVERIFY(!floating.isNull());
+    QSet<QRgb> colours;
+    for (int y = 0; y < floating.height(); y += 4)
+      for (int x = 0; x < floating.width(); x += 4) colours.insert(floating.pixel(x, y));
+    docked.save(QString(TASP_ARTIFACTS) + "/studio-docked.png");
+    floating.save(QString(TASP_ARTIFACTS) + "/studio-floating.png");
+    QVERIFY2(colours.size() > 20, "the floated 3D view does not draw the scene");
+    view->setFloating(false);
+    QVERIFY(!docked.isNull());
     auto* problems = w.findChild<QDockWidget*>("dock.problems");
     QVERIFY(problems);
     for (QAction* a : actions)

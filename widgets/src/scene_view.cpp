@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <unordered_map>
 #include <utility>
@@ -339,8 +340,22 @@ struct SceneView::Impl {
   bool leftPressed = false;
   bool dragged = false;
   QMetaObject::Connection contextGone;
+  bool initialised = false;  // initializeGL ran once: a later one is a new context
 
-  Impl() {
+  // A viewer and its embedded window for one GL context. The widget gets a
+  // new context when it moves to another top-level window (a dock floated
+  // or docked again); a fresh viewer then gives OSG fresh per-context state,
+  // while the scene graph, the camera manipulator and the view are kept.
+  void makeViewer() {
+    const bool again = viewer.valid();
+    osg::Matrixd view, projection;
+    osg::ref_ptr<osg::Viewport> viewport;
+    if (again) {
+      view = manipulator->getMatrix();
+      projection = viewer->getCamera()->getProjectionMatrix();
+      if (const osg::Viewport* v = viewer->getCamera()->getViewport())
+        viewport = new osg::Viewport(*v);
+    }
     viewer = new osgViewer::Viewer;
     window = viewer->setUpViewerAsEmbeddedInWindow(0, 0, 100, 100);
     viewer->setThreadingModel(osgViewer::ViewerBase::SingleThreaded);
@@ -349,9 +364,22 @@ struct SceneView::Impl {
     viewer->setQuitEventSetsDone(false);
     window->getEventQueue()->getCurrentEventState()->setMouseYOrientation(
         osgGA::GUIEventAdapter::Y_INCREASING_DOWNWARDS);
+    viewer->getCamera()->setClearColor(osg::Vec4(0.20f, 0.22f, 0.25f, 1.0f));
+    if (again) {
+      viewer->setSceneData(root);
+      viewer->setCameraManipulator(manipulator, false);
+      manipulator->setByMatrix(view);
+      // Until resizeGL runs for the new context, draw at the old size.
+      viewer->getCamera()->setProjectionMatrix(projection);
+      if (viewport) {
+        viewer->getCamera()->setViewport(viewport);
+        window->resized(viewport->x(), viewport->y(), viewport->width(), viewport->height());
+      }
+    }
+  }
 
-    osg::Camera* camera = viewer->getCamera();
-    camera->setClearColor(osg::Vec4(0.20f, 0.22f, 0.25f, 1.0f));
+  Impl() {
+    makeViewer();
 
     root = new osg::Group;
     content = new osg::Group;
@@ -896,7 +924,11 @@ QImage SceneView::grab() { return grabFramebuffer(); }
 
 void SceneView::initializeGL() {
   // A widget moved to another window gets a new context; OSG must then
-  // re-create its buffers, so they are released with the old context.
+  // re-create its buffers, so they are released with the old context, and
+  // draw through a new viewer (resetting the old one's State was not enough:
+  // the floated view drew only its background).
+  if (impl_->initialised) impl_->makeViewer();
+  impl_->initialised = true;
   QObject::disconnect(impl_->contextGone);
   impl_->contextGone = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
     makeCurrent();
