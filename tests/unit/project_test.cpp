@@ -1105,6 +1105,9 @@ TEST(ProjectDiagnostics, EnvelopeRolesAgreeWithTheActionsTypes) {
       << movable->message;
   EXPECT_NE(movable->message.find("`f1`"), std::string::npos) << movable->message;
   EXPECT_EQ(movable->file, kMiniProject);
+  // A warning: a scene may fix an object on purpose, and planning then says
+  // which refinement failed (BimanualVariants.JarFixedToTheTable...).
+  EXPECT_EQ(movable->severity, tasp::Severity::Warning);
   EXPECT_GT(movable->range.begin.line, 0u);
   const Diagnostic* furn = find("needs articulated furniture");
   ASSERT_NE(furn, nullptr) << all;

@@ -751,10 +751,14 @@ class ProjectLoader {
       for (std::size_t i = 0; i < misfits.size() && i < 3; ++i)
         names += (i ? ", " : "") + tasp::quoted(misfits[i]);
       if (misfits.size() > 3) names += " and " + std::to_string(misfits.size() - 3) + " more";
-      r_.error(u.mark, "`" + u.key + ": " + u.param + "` of skill " + tasp::quoted(s.name) +
-                           " needs " + part + ", but action " + tasp::quoted(action->name.text) +
-                           " types " + u.param + " as `" + typeText + "`, which admits " + names +
-                           " (not " + part + " of " + sceneLabel() + ")");
+      // A warning, not an error: a scene may fix an object on purpose (a
+      // jar glued to the table), and planning then ends with the refinement
+      // failure that names it.
+      r_.warning(u.mark, "`" + u.key + ": " + u.param + "` of skill " + tasp::quoted(s.name) +
+                             " needs " + part + ", but action " + tasp::quoted(action->name.text) +
+                             " types " + u.param + " as `" + typeText + "`, which admits " + names +
+                             " (not " + part + " of " + sceneLabel() +
+                             "); refining it with those will fail");
     }
   }
 
