@@ -44,7 +44,21 @@ if(TASP_SANITIZE)
   target_link_options(tasp_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 include(cmake/TaspModule.cmake)
+
+# tasp_version.hpp (TASP_VERSION, TASP_GIT_REVISION, TASP_VERSION_STRING) for
+# `tasp --version` and the studio's About box, refreshed at every build.
+# TASP_GIT_REVISION fixes the revision where there is no git (tarballs).
+set(TASP_GIT_REVISION "" CACHE STRING "Revision to report instead of `git describe` (empty: ask git)")
+set(TASP_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(tasp_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DOUTPUT=${TASP_GENERATED_DIR}/tasp_version.hpp -DVERSION=${PROJECT_VERSION}
+          -DREVISION=${TASP_GIT_REVISION} -P ${CMAKE_SOURCE_DIR}/cmake/TaspVersion.cmake
+  BYPRODUCTS ${TASP_GENERATED_DIR}/tasp_version.hpp
+  COMMENT "Version header (git describe)"
+  VERBATIM)
 
 if(TASP_BUILD_FUZZERS)
   # The libraries the fuzzers link are instrumented for coverage too.
@@ -65,6 +79,9 @@ endif()
 if(TASP_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
+
+# Install rules, the CMake package (find_package(tasp)) and the .deb files (CPack).
+include(cmake/TaspInstall.cmake)
 
 # Fails the build when a core module includes a module it must not
 # (docs/ARCHITECTURE.md, "Modules and the direction of dependencies").

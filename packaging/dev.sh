@@ -2,6 +2,7 @@
 # One entry point for the two README set-up commands.
 #   packaging/dev.sh run   install what is missing, build (release), run the main job
 #   packaging/dev.sh test  install what is missing, build and run every test suite
+#                          (and build, check and try the .deb packages)
 # Runs from any directory; builds land in build/<preset>.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -64,7 +65,11 @@ case "${1:-}" in
     cmake --preset ci-release > /dev/null
     cmake --build --preset ci-release
     ctest --preset ci-release | tee "$logs/release.txt"
-    # 4. libFuzzer on the PDDL, plan, URDF and scene parsers, briefly.
+    # 4. Packaging: build the .deb files (Release, CPack), lintian, unpack
+    #    them into a scratch root, run the unpacked `tasp plan` on a shipped
+    #    project and build a consumer of the unpacked CMake package.
+    bash tests/packaging/run.sh | tee "$logs/package.log"
+    # 5. libFuzzer on the PDDL, plan, URDF and scene parsers, briefly.
     cmake --preset fuzz > /dev/null
     cmake --build --preset fuzz --target pddl_fuzz plan_fuzz urdf_fuzz scene_fuzz
     for target in pddl_fuzz plan_fuzz urdf_fuzz scene_fuzz; do
@@ -88,11 +93,12 @@ case "${1:-}" in
     # already if anything failed).
     total=$(sed -n 's/.*tests passed, 0 tests failed out of \([0-9]*\).*/\1/p' "$logs"/*.txt |
             awk '{s += $1} END {print s + 0}')
-    echo "dev.sh: all suites passed (ASan/UBSan and release ctest, fuzzers)"
+    echo "dev.sh: all suites passed (ASan/UBSan and release ctest, packaging, fuzzers)"
+    grep '^packaging: ' "$logs/package.log" | tail -1
     echo "tests: $total passed, 0 failed"
     ;;
   *)
-    sed -n '2,5p' "$0"
+    sed -n '2,6p' "$0"
     exit 30
     ;;
 esac

@@ -28,6 +28,10 @@ packages=(
   libqscintilla2-qt6-dev
   libopenscenegraph-dev
   xvfb xauth libgl1-mesa-dri
+  # packaging (issue 6, tests/packaging/run.sh): dpkg-shlibdeps computes the
+  # .deb's Depends, lintian checks the packages, desktop-file-validate the
+  # desktop entry, update-mime-database (shared-mime-info) the MIME type
+  dpkg-dev lintian desktop-file-utils shared-mime-info
 )
 
 missing=()

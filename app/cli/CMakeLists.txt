@@ -6,4 +6,7 @@ target_link_libraries(tasp PRIVATE tasp_build_flags tasp::pddl tasp::validate ta
                       tasp::symbolic tasp::scene tasp::collision tasp::motion tasp::project
                       tasp::tamp CLI11::CLI11
                       nlohmann_json::nlohmann_json)
-target_compile_definitions(tasp PRIVATE TASP_VERSION="${PROJECT_VERSION}")
+# tasp_version.hpp: version and git revision for --version.
+target_include_directories(tasp PRIVATE ${TASP_GENERATED_DIR})
+add_dependencies(tasp tasp_version)
+install(TARGETS tasp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -13,6 +13,7 @@
 #include "plan_commands.hpp"
 #include "tasp/motion/motion.hpp"
 #include "tasp/symbolic/search.hpp"
+#include "tasp_version.hpp"
 
 namespace {
 
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
       "collision checking and motion planning.",
       "tasp"};
   app.footer(kExitCodes);
-  app.set_version_flag("--version", std::string("tasp ") + TASP_VERSION);
+  app.set_version_flag("--version", std::string("tasp ") + TASP_VERSION_STRING);
   app.require_subcommand(1);
 
   SolveOptions so;

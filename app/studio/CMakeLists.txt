@@ -10,4 +10,7 @@ target_include_directories(tasp_studio_window SYSTEM PRIVATE ${QSCINTILLA_INCLUD
 target_link_libraries(tasp_studio_window PUBLIC tasp::widgets PRIVATE tasp_build_flags)
 add_executable(tasp-studio main.cpp)
 target_link_libraries(tasp-studio PRIVATE tasp_studio_window tasp_build_flags)
-target_compile_definitions(tasp-studio PRIVATE TASP_VERSION="${PROJECT_VERSION}")
+# tasp_version.hpp: version and git revision for --version and the About box.
+target_include_directories(tasp-studio PRIVATE ${TASP_GENERATED_DIR})
+add_dependencies(tasp-studio tasp_version)
+install(TARGETS tasp-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -19,6 +19,7 @@
 #include "tasp/widgets/plan_panels.hpp"
 #include "tasp/widgets/scene_view.hpp"
 #include "tasp/widgets/timeline.hpp"
+#include "tasp_version.hpp"
 
 namespace {
 
@@ -37,7 +38,8 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setApplicationName("tasp-studio");
   QApplication::setOrganizationName("tasp");
-  QApplication::setApplicationVersion(TASP_VERSION);
+  // "0.1.0 (git 5766cd6)": --version prints it, the About box shows it.
+  QApplication::setApplicationVersion(TASP_VERSION_STRING);
 
   QCommandLineParser cli;
   cli.setApplicationDescription("TASP Studio: author, run and scrub TASP plans.");

@@ -423,7 +423,12 @@ void MainWindow::addRecent(const QString& path) {
 
 void MainWindow::openDialog() {
   if (!maybeSave()) return;
-  const QString f = QFileDialog::getOpenFileName(this, tr("Open Project"), QString(),
+  // Installed (bin/../share/tasp-studio/projects), the dialog starts among
+  // the shipped projects; from a build tree, where Qt chooses.
+  QString start;
+  const QDir shipped(QApplication::applicationDirPath() + "/../share/tasp-studio/projects");
+  if (shipped.exists()) start = shipped.canonicalPath();
+  const QString f = QFileDialog::getOpenFileName(this, tr("Open Project"), start,
                                                  tr("TASP projects (*.yaml *.yml)"));
   if (!f.isEmpty()) openProject(f);
 }

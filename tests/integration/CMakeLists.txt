@@ -43,3 +43,8 @@ target_link_libraries(teaching_projects_test PRIVATE tasp_build_flags tasp::tamp
 target_compile_definitions(teaching_projects_test PRIVATE TASP_PROJECTS="${CMAKE_SOURCE_DIR}/projects"
                                                           TASP_SANITIZED=$<BOOL:${TASP_SANITIZE}>)
 gtest_discover_tests(teaching_projects_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# `tasp --version` names the version and the git revision it was built from.
+add_test(NAME Cli.VersionNamesGitRevision COMMAND tasp --version)
+set_tests_properties(Cli.VersionNamesGitRevision PROPERTIES
+  PASS_REGULAR_EXPRESSION "^tasp ${PROJECT_VERSION} \\(git [^)]+\\)")
