@@ -152,12 +152,7 @@ void ScenePanel::rebuild() {
   // Fill in the values without reacting to them.
   updating_ = true;
   const ts::Transform pose = currentPose();
-  const auto rpy = ts::toRpy(pose.rotation);
-  const std::map<QString, double> values{{"x", pose.translation.x}, {"y", pose.translation.y},
-                                         {"z", pose.translation.z}, {"roll", rpy[0]},
-                                         {"pitch", rpy[1]},         {"yaw", rpy[2]}};
-  for (const auto& [key, v] : values)
-    if (auto* b = field(key)) b->setValue(v);
+  showPose(pose);
   if (robot && robot->model) {
     const auto q = state_->configuration(robot_);
     const auto& vars = robot->model->variables();
@@ -171,6 +166,17 @@ void ScenePanel::rebuild() {
     }
   }
   updating_ = false;
+}
+
+// The pose's numbers in the form (callers hold updating_ so that the form
+// does not react to them).
+void ScenePanel::showPose(const ts::Transform& pose) {
+  const auto rpy = ts::toRpy(pose.rotation);
+  const std::map<QString, double> values{{"x", pose.translation.x}, {"y", pose.translation.y},
+                                         {"z", pose.translation.z}, {"roll", rpy[0]},
+                                         {"pitch", rpy[1]},         {"yaw", rpy[2]}};
+  for (const auto& [key, v] : values)
+    if (auto* b = field(key)) b->setValue(v);
 }
 
 void ScenePanel::poseFromForm(bool commit) {
@@ -203,12 +209,7 @@ void ScenePanel::setPose(const QString& name, const ts::Transform& poseIn, bool 
   if (object_ >= 0) state_->setObjectPose(object_, pose);
   if (robot_ >= 0) state_->setBasePose(robot_, pose);
   updating_ = true;
-  const auto rpy = ts::toRpy(pose.rotation);
-  const std::map<QString, double> values{{"x", pose.translation.x}, {"y", pose.translation.y},
-                                         {"z", pose.translation.z}, {"roll", rpy[0]},
-                                         {"pitch", rpy[1]},         {"yaw", rpy[2]}};
-  for (const auto& [key, v] : values)
-    if (auto* b = field(key)) b->setValue(v);
+  showPose(pose);
   updating_ = false;
   Q_EMIT stateChanged();
   if (commit) commitPose();

@@ -65,6 +65,7 @@ class ScenePanel : public QWidget {
  private:
   void rebuild();
   void poseFromForm(bool commit);
+  void showPose(const scene::Transform& pose);
   void jointFromForm(int variable, double value, bool commit);
   void commitPose();
   [[nodiscard]] scene::Transform currentPose() const;
