@@ -107,28 +107,6 @@ std::string caseName(const ::testing::TestParamInfo<Case>& info) {
   return n;
 }
 
-// Problems the satisficing default does not solve in reasonable time yet
-// (Fast Downward's LAMA needs 570k expansions on depot p04; our landmark
-// set is smaller than its RHW landmarks).
-// Kept visible here and in the issue note, and checked below to still load
-// and ground; remove an entry once the planner solves it.
-const std::vector<Case> kKnownUnsolved = {
-    {"depot", "p04-instance-6.pddl"},  // no plan after 150 s
-};
-
-bool knownUnsolved(const Case& c) {
-  return std::any_of(kKnownUnsolved.begin(), kKnownUnsolved.end(),
-                     [&](const Case& k) { return k.domain == c.domain && k.problem == c.problem; });
-}
-
-std::vector<Case> solveCases() {
-  std::vector<Case> out;
-  for (const auto& c : allProblems()) {
-    if (!knownUnsolved(c)) out.push_back(c);
-  }
-  return out;
-}
-
 class IpcSolve : public ::testing::TestWithParam<Case> {};
 
 TEST_P(IpcSolve, SatisficingPlanIsValid) {
@@ -144,14 +122,33 @@ TEST_P(IpcSolve, SatisficingPlanIsValid) {
   EXPECT_EQ(static_cast<long>(v.cost), r.plan->cost);
 }
 
-INSTANTIATE_TEST_SUITE_P(Ipc, IpcSolve, ::testing::ValuesIn(solveCases()), caseName);
+INSTANTIATE_TEST_SUITE_P(Ipc, IpcSolve, ::testing::ValuesIn(allProblems()), caseName);
 
-TEST(IpcSet, KnownUnsolvedProblemsStillLoadAndGround) {
-  for (const auto& c : kKnownUnsolved) {
-    const Loaded l = loadAndGround(c);
-    EXPECT_FALSE(l.grounded.ops.empty()) << c.domain << " " << c.problem;
+// BFWS on depot, whose deep crate stacks are plateaus for heuristic search
+// (it solves p04 with 9,860 expansions where LAMA-style search needs
+// hundreds of thousands), and on logistics, a domain without them.
+std::vector<Case> bfwsCases() {
+  std::vector<Case> out;
+  for (const auto& c : allProblems()) {
+    if (c.domain == "depot" || c.domain == "logistics") out.push_back(c);
   }
+  return out;
 }
+
+class IpcBfws : public ::testing::TestWithParam<Case> {};
+
+TEST_P(IpcBfws, PlanIsValid) {
+  const Loaded l = loadAndGround(GetParam());
+  tasp::symbolic::SearchOptions o;
+  o.planner = "bfws";
+  const auto r = tasp::symbolic::solve(l.grounded, o);
+  ASSERT_EQ(r.status, tasp::symbolic::SearchStatus::Solved);
+  const auto v = validateFound(l, *r.plan);
+  EXPECT_TRUE(v.valid) << v.reason;
+  EXPECT_EQ(static_cast<long>(v.cost), r.plan->cost);
+}
+
+INSTANTIATE_TEST_SUITE_P(Ipc, IpcBfws, ::testing::ValuesIn(bfwsCases()), caseName);
 
 // Every problem FD's A*/LM-cut solved (the largest, gripper p04, takes our
 // A* about 40 s and two million expansions).
@@ -184,7 +181,6 @@ INSTANTIATE_TEST_SUITE_P(Ipc, IpcOptimal, ::testing::ValuesIn(optimalCases()), c
 
 TEST(IpcSet, CoversTheStagedDomains) {
   EXPECT_EQ(allProblems().size(), 150U);  // 15 supported domains x 10 problems
-  EXPECT_EQ(solveCases().size(), 149U);
   EXPECT_EQ(optimalCases().size(), 69U);  // fd-astar-lmcut rows with solved = 1
 }
 

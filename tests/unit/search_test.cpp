@@ -6,6 +6,7 @@
 
 #include "tasp/symbolic/heuristics.hpp"
 #include "tasp/symbolic/landmarks.hpp"
+#include "tasp/symbolic/mutex.hpp"
 #include "tasp/symbolic/search.hpp"
 #include "tasp/symbolic/state.hpp"
 #include "test_tasks.hpp"
@@ -112,6 +113,122 @@ TEST(Landmarks, SussmanLandmarksAndTheirCount) {
   EXPECT_NE(std::find(preferred.begin(), preferred.end(), unstack), preferred.end());
 }
 
+OpId opNamed(const Task& t, const std::string& name) {
+  for (OpId o = 0; o < t.ops.size(); ++o) {
+    if (t.ops[o].name == name) return o;
+  }
+  ADD_FAILURE() << "no operator " << name;
+  return 0;
+}
+
+TEST(Mutexes, BlocksWorldPairsNoStateHolds) {
+  const Task t = groundText(tasp::testing::kBlocks, tasp::testing::kSussman);
+  const Mutexes mx(t);
+  ASSERT_TRUE(mx.computed());
+  const auto m = [&](const char* a, const char* b) {
+    const bool ab = mx.mutex(factNamed(t, a), factNamed(t, b));
+    EXPECT_EQ(ab, mx.mutex(factNamed(t, b), factNamed(t, a))) << a << " " << b;
+    return ab;
+  };
+  // A block under another is not clear; the hand holds one block or none.
+  EXPECT_TRUE(m("(on a b)", "(clear b)"));
+  EXPECT_TRUE(m("(holding a)", "(handempty)"));
+  EXPECT_TRUE(m("(holding a)", "(holding b)"));
+  EXPECT_TRUE(m("(holding a)", "(ontable a)"));
+  EXPECT_TRUE(m("(on a b)", "(on c b)"));
+  // Pairs some reachable state holds: not mutex.
+  EXPECT_FALSE(m("(clear a)", "(clear b)"));
+  EXPECT_FALSE(m("(on a b)", "(on b c)"));
+  EXPECT_FALSE(m("(holding a)", "(on b c)"));
+  EXPECT_FALSE(m("(on c a)", "(handempty)"));
+  // A reachable fact is reachable with itself.
+  EXPECT_FALSE(m("(on a b)", "(on a b)"));
+}
+
+TEST(Mutexes, EveryPairOfAReachableStateIsCompatible) {
+  // Soundness on states a random walk reaches: no pair in them is mutex.
+  const Task t = groundText(tasp::testing::kBlocks, tasp::testing::kSussman);
+  const Mutexes mx(t);
+  SuccessorGenerator gen(t);
+  StateBuffer s = initialState(t), next(t.numFacts());
+  std::vector<OpId> applicable;
+  unsigned seed = 12345;
+  for (int step = 0; step < 200; ++step) {
+    for (FactId a = 0; a < t.numFacts(); ++a) {
+      for (FactId b = 0; b < t.numFacts(); ++b) {
+        if (s.has(a) && s.has(b)) {
+          EXPECT_FALSE(mx.mutex(a, b)) << t.factNames[a] << " " << t.factNames[b];
+        }
+      }
+    }
+    gen.applicable(s.view(), applicable);
+    ASSERT_FALSE(applicable.empty());
+    seed = seed * 1103515245U + 12345U;
+    gen.apply(s.view(), applicable[(seed >> 16) % applicable.size()], next);
+    s = next;
+  }
+}
+
+TEST(Landmarks, AGoalReachedBeforeTheGoalUnderItIsNotAccepted) {
+  // Sussman: stacking a on b first must be undone to put b on c, so
+  // (on b c) is ordered before (on a b) and (on a b) reached first does
+  // not count as achieved.
+  const Task t = groundText(tasp::testing::kBlocks, tasp::testing::kSussman);
+  const LandmarkCount lm(t);
+  const auto& l = lm.landmarks();
+  const auto bit = [&](const std::vector<Word>& acc, const std::string& name) {
+    const auto i =
+        static_cast<std::size_t>(std::find(l.begin(), l.end(), factNamed(t, name)) - l.begin());
+    EXPECT_LT(i, l.size()) << name;
+    return ((acc[i / 64] >> (i % 64)) & 1U) != 0;
+  };
+  SuccessorGenerator gen(t);
+  StateBuffer s = initialState(t), next(t.numFacts());
+  std::vector<Word> acc(lm.words()), nextAcc(lm.words());
+  lm.accept(s.view(), nullptr, acc.data());
+  for (const char* op : {"(unstack c a)", "(put-down c)", "(pick-up a)", "(stack a b)"}) {
+    gen.apply(s.view(), opNamed(t, op), next);
+    lm.accept(next.view(), acc.data(), nextAcc.data());
+    s = next;
+    acc = nextAcc;
+  }
+  ASSERT_TRUE(s.has(factNamed(t, "(on a b)")));
+  EXPECT_FALSE(bit(acc, "(on a b)"));
+  EXPECT_TRUE(bit(acc, "(holding a)"));
+  // The other order accepts both goals.
+  s = initialState(t);
+  lm.accept(s.view(), nullptr, acc.data());
+  for (const char* op : {"(unstack c a)", "(put-down c)", "(pick-up b)", "(stack b c)",
+                         "(pick-up a)", "(stack a b)"}) {
+    gen.apply(s.view(), opNamed(t, op), next);
+    lm.accept(next.view(), acc.data(), nextAcc.data());
+    s = next;
+    acc = nextAcc;
+  }
+  EXPECT_TRUE(bit(acc, "(on b c)"));
+  EXPECT_TRUE(bit(acc, "(on a b)"));
+  EXPECT_EQ(lm.value(s.view(), acc.data()), 0);
+}
+
+TEST(Heuristics, FfNamesTheFactsOfItsRelaxedPlan) {
+  const Task t = groundText(tasp::testing::kBlocks, tasp::testing::kSussman);
+  StateBuffer s = initialState(t);
+  auto ff = makeHeuristic("ff", t, CostType::Unit);
+  ASSERT_GT(ff->evaluate(s.view(), nullptr), 0);
+  std::vector<FactId> facts;
+  ff->relaxedPlanFacts(facts);
+  // Its subgoals: both goals, and what achieving them needs, all false now.
+  for (FactId f : facts) EXPECT_FALSE(s.has(f)) << t.factNames[f];
+  for (const char* f : {"(on a b)", "(on b c)", "(holding a)", "(holding b)", "(clear a)"}) {
+    EXPECT_NE(std::find(facts.begin(), facts.end(), factNamed(t, f)), facts.end()) << f;
+  }
+  // Heuristics without a relaxed plan name nothing.
+  auto hmax = makeHeuristic("hmax", t);
+  hmax->evaluate(s.view(), nullptr);
+  hmax->relaxedPlanFacts(facts);
+  EXPECT_TRUE(facts.empty());
+}
+
 TEST(Landmarks, HugeTasksGoWithoutLandmarksAndStillSolve) {
   Task t;
   t.factNames.resize(20001);
@@ -190,6 +307,21 @@ TEST_P(EveryPlanner, SolvesSussmanWithAValidPlan) {
     EXPECT_EQ(r.plan->cost, 6);
     EXPECT_TRUE(r.provedOptimal);
   }
+}
+
+TEST_P(EveryPlanner, HonoursACostBound) {
+  // Sussman's cheapest plan costs 6. A bound prunes paths whose cost
+  // reaches it: below 7 only a cheapest plan fits, below 6 none does.
+  const Task t = groundText(tasp::testing::kBlocks, tasp::testing::kSussman);
+  SearchOptions o;
+  o.planner = GetParam();
+  o.costBound = 7;
+  const SearchResult r = solve(t, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(r.plan->cost, 6);
+  EXPECT_TRUE(reachesGoal(t, *r.plan));
+  o.costBound = 6;
+  EXPECT_EQ(solve(t, o).status, SearchStatus::Unsolvable);
 }
 
 std::string plannerTestName(const ::testing::TestParamInfo<std::string>& param) {

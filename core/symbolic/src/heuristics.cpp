@@ -240,6 +240,7 @@ class RelaxedHeuristic final : public Heuristic {
   Cost evaluate(StateView s, std::vector<OpId>* preferred) override {
     if (preferred) preferred->clear();
     explore_.run(s, relax_.baseCost, kind_ == Kind::Max, true);
+    touchedFacts_.clear();
     const Cost g = explore_.factCost[relax_.goalFact];
     if (g >= kInf) return kDeadEnd;
     if (kind_ != Kind::FF) return g;
@@ -248,6 +249,13 @@ class RelaxedHeuristic final : public Heuristic {
   [[nodiscard]] bool admissible() const override { return kind_ == Kind::Max; }
   [[nodiscard]] std::string name() const override {
     return kind_ == Kind::Max ? "hmax" : kind_ == Kind::Add ? "hadd" : "ff";
+  }
+  void relaxedPlanFacts(std::vector<FactId>& out) const override {
+    out.clear();
+    if (kind_ != Kind::FF) return;
+    for (FactId f : touchedFacts_) {
+      if (f < relax_.numFacts && explore_.factCost[f] > 0) out.push_back(f);
+    }
   }
 
  private:

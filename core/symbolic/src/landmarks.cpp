@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <deque>
+#include <iterator>
+
+#include "tasp/symbolic/mutex.hpp"
 
 namespace tasp::symbolic {
 
@@ -14,8 +17,133 @@ constexpr std::size_t kMaxLabelledFacts = 20000;
 struct Achiever {
   std::vector<FactId> pre;
   const std::vector<FactId>* adds;
+  const std::vector<FactId>* dels;    // the operator's unconditional deletes
+  const std::vector<FactId>* ceDels;  // a conditional effect's own deletes, or null
 };
 
+bool contains(const std::vector<FactId>& v, FactId f) {
+  return std::find(v.begin(), v.end(), f) != v.end();
+}
+
+// What every (reachable) achiever of a fact b has in common, for the
+// interference test: facts some achiever adds, facts all delete, facts all
+// need, facts all add.
+struct AchieverSummary {
+  bool any = false;
+  std::vector<FactId> someAdd, allDelete, allPre, allAdd;  // sorted
+};
+
+std::vector<FactId> sortedUnique(std::vector<FactId> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+std::vector<FactId> intersect(const std::vector<FactId>& a, const std::vector<FactId>& b) {
+  std::vector<FactId> out;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+AchieverSummary summarise(const std::vector<Achiever>& achievers,
+                          const std::vector<std::uint32_t>& achieversOfB,
+                          const std::vector<char>& reached) {
+  AchieverSummary sum;
+  for (std::uint32_t ai : achieversOfB) {
+    const Achiever& x = achievers[ai];
+    if (!std::all_of(x.pre.begin(), x.pre.end(), [&](FactId p) { return reached[p] != 0; })) {
+      continue;
+    }
+    std::vector<FactId> del = *x.dels;
+    if (x.ceDels) del.insert(del.end(), x.ceDels->begin(), x.ceDels->end());
+    auto pre = sortedUnique(x.pre), add = sortedUnique(*x.adds);
+    del = sortedUnique(std::move(del));
+    sum.someAdd.insert(sum.someAdd.end(), add.begin(), add.end());
+    if (!sum.any) {
+      sum.allPre = std::move(pre);
+      sum.allAdd = std::move(add);
+      sum.allDelete = std::move(del);
+      sum.any = true;
+    } else {
+      sum.allPre = intersect(sum.allPre, pre);
+      sum.allAdd = intersect(sum.allAdd, add);
+      sum.allDelete = intersect(sum.allDelete, del);
+    }
+  }
+  sum.someAdd = sortedUnique(std::move(sum.someAdd));
+  return sum;
+}
+
+bool has(const std::vector<FactId>& sorted, FactId f) {
+  return std::binary_search(sorted.begin(), sorted.end(), f);
+}
+
+// True when achieving b in a state where a holds must leave a false
+// (Hoffmann, Porteous and Sebastia's interference, as LAMA approximates
+// it): a and b are mutex; or no achiever of b adds a, and every achiever
+// deletes a, or all achievers need a fact mutex with a, or all add one.
+bool interferes(FactId a, FactId b, const Mutexes& mx, const AchieverSummary& ofB) {
+  if (a == b) return false;
+  if (mx.mutex(a, b)) return true;
+  if (!ofB.any || has(ofB.someAdd, a)) return false;
+  if (has(ofB.allDelete, a)) return true;
+  for (FactId x : ofB.allPre) {
+    if (mx.mutex(x, a)) return true;
+  }
+  for (FactId x : ofB.allAdd) {
+    if (x != b && mx.mutex(x, a)) return true;
+  }
+  return false;
+}
+
+// Reasonable orderings between goals: when achieving goal b destroys goal
+// a, b is ordered before a, so a goal reached too early is not accepted
+// (stacking the top crate first counts as not done). Orderings that would
+// close a cycle are left out; a cycle would make both unacceptable.
+void addReasonableGoalOrderings(const Task& task, const std::vector<Achiever>& achievers,
+                                const std::vector<std::vector<std::uint32_t>>& achieversOf,
+                                const std::vector<char>& reached,
+                                const std::vector<FactId>& landmarks,
+                                const std::vector<char>& isGoal,
+                                std::vector<std::vector<std::uint32_t>>& before) {
+  std::vector<std::uint32_t> goals;
+  for (std::uint32_t i = 0; i < landmarks.size(); ++i) {
+    if (isGoal[i]) goals.push_back(i);
+  }
+  if (goals.size() < 2 || landmarks.size() > kMaxOrdered) return;
+  const Mutexes mx(task);
+  std::vector<AchieverSummary> summary(landmarks.size());
+  for (std::uint32_t ib : goals)
+    summary[ib] = summarise(achievers, achieversOf[landmarks[ib]], reached);
+  // Is `to` ordered (transitively) before `from`?
+  std::vector<char> seen(landmarks.size());
+  auto orderedBefore = [&](std::uint32_t to, std::uint32_t from) {
+    std::fill(seen.begin(), seen.end(), 0);
+    std::vector<std::uint32_t> stack{from};
+    while (!stack.empty()) {
+      const std::uint32_t x = stack.back();
+      stack.pop_back();
+      if (x == to) return true;
+      for (std::uint32_t y : before[x]) {
+        if (!seen[y]) {
+          seen[y] = 1;
+          stack.push_back(y);
+        }
+      }
+    }
+    return false;
+  };
+  for (std::uint32_t ia : goals) {
+    for (std::uint32_t ib : goals) {
+      if (ia == ib) continue;
+      const FactId a = landmarks[ia], b = landmarks[ib];
+      if (!interferes(a, b, mx, summary[ib])) continue;
+      // b before a, unless a is already (transitively) before b.
+      if (contains(before[ia], ib) || orderedBefore(ia, ib)) continue;
+      before[ia].push_back(ib);
+    }
+  }
+}
 }  // namespace
 
 LandmarkCount::LandmarkCount(const Task& task) : task_(task) {
@@ -26,12 +154,12 @@ LandmarkCount::LandmarkCount(const Task& task) : task_(task) {
   const std::size_t w = (n + 63) / 64 + 1;
   std::vector<Achiever> achievers;
   for (const auto& op : task.ops) {
-    if (!op.add.empty()) achievers.push_back({op.prePos, &op.add});
+    if (!op.add.empty()) achievers.push_back({op.prePos, &op.add, &op.del, nullptr});
     for (const auto& ce : op.conditional) {
       if (ce.add.empty()) continue;
       std::vector<FactId> pre = op.prePos;
       pre.insert(pre.end(), ce.condPos.begin(), ce.condPos.end());
-      achievers.push_back({std::move(pre), &ce.add});
+      achievers.push_back({std::move(pre), &ce.add, &op.del, &ce.del});
     }
   }
   std::vector<std::vector<std::uint32_t>> usedBy(n), achieversOf(n);
@@ -130,6 +258,7 @@ LandmarkCount::LandmarkCount(const Task& task) : task_(task) {
       }
     }
   }
+  addReasonableGoalOrderings(task, achievers, achieversOf, reached, landmarks_, isGoal_, before_);
   // Greedy-necessary predecessors: landmarks that every achiever of l needs
   // as a precondition, so they must hold right before l is achieved.
   necessary_.assign(k, {});

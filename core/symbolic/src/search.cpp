@@ -7,6 +7,8 @@
 #include <new>
 #include <queue>
 
+#include "engine.hpp"
+#include "novelty.hpp"
 #include "tasp/symbolic/heuristics.hpp"
 #include "tasp/symbolic/landmarks.hpp"
 #include "tasp/symbolic/state.hpp"
@@ -25,7 +27,8 @@ const char* toString(SearchStatus s) {
 }
 
 const std::vector<std::string>& plannerNames() {
-  static const std::vector<std::string> names = {"gbfs",       "gbfs-ff",     "eager-gbfs", "astar",
+  static const std::vector<std::string> names = {"gbfs",       "gbfs-lm",     "gbfs-ff",
+                                                 "eager-gbfs", "bfws",        "astar",
                                                  "astar-hmax", "astar-blind", "anytime"};
   return names;
 }
@@ -37,58 +40,13 @@ bool isKnownPlanner(const std::string& name) {
 
 namespace {
 
-constexpr Cost kInfCost = std::numeric_limits<Cost>::max() / 4;
-constexpr StateId kNoState = std::numeric_limits<StateId>::max();
-constexpr OpId kNoOp = std::numeric_limits<OpId>::max();
-
-enum class Step { Continue, Solved, Exhausted };
-
-struct Node {
-  Cost g = kInfCost;
-  Cost h = -2;  // -2: not evaluated yet
-  StateId parent = kNoState;
-  OpId op = kNoOp;
-  bool closed = false;
-};
-
-// State registry plus per-state bookkeeping shared by the engines.
-class SearchSpace {
- public:
-  explicit SearchSpace(const Task& task) : registry(task.numFacts()) {}
-  Node& node(StateId id) {
-    if (id >= nodes.size()) nodes.resize(static_cast<std::size_t>(id) + 1);
-    return nodes[id];
-  }
-  // Registers the initial state with g = 0 and returns its id.
-  StateId insertInitial(const Task& task) {
-    StateBuffer init(task.numFacts());
-    for (FactId f : task.init) init.set(f);
-    bool isNew = false;
-    const StateId id = registry.insert(init.view(), isNew);
-    node(id).g = 0;
-    return id;
-  }
-  Plan planTo(const Task& task, StateId goal) {
-    Plan p;
-    for (StateId s = goal; nodes[s].parent != kNoState; s = nodes[s].parent) {
-      p.ops.push_back(nodes[s].op);
-    }
-    std::reverse(p.ops.begin(), p.ops.end());
-    p.cost = planCost(task, p.ops);
-    return p;
-  }
-  StateRegistry registry;
-  std::vector<Node> nodes;
-};
-
-class Engine {
- public:
-  virtual ~Engine() = default;
-  virtual Step step() = 0;
-  [[nodiscard]] virtual Cost bestH() const = 0;
-  std::optional<Plan> plan;
-  SearchStats stats;
-};
+using detail::Engine;
+using detail::kInfCost;
+using detail::kNoOp;
+using detail::kNoState;
+using detail::Node;
+using detail::SearchSpace;
+using detail::Step;
 
 // Membership marks for the preferred operators of the state being expanded:
 // constant-time lookups on the per-successor path instead of linear scans.
@@ -119,7 +77,7 @@ class OpMarks {
 
 // N open lists used in turn; the one picked least often (after boosts) goes
 // next. Lazy search keeps one pair (all / preferred successors) per
-// heuristic, as LAMA does.
+// heuristic, as LAMA does, plus the novelty queue when it has one.
 template <class Entry>
 class AlternationQueue {
  public:
@@ -153,7 +111,8 @@ class AlternationQueue {
 // which get a boost whenever either heuristic reaches a new best value.
 class LazyGbfs final : public Engine {
  public:
-  LazyGbfs(const Task& task, Heuristic& h, const LandmarkCount* lm, std::optional<Cost> bound)
+  LazyGbfs(const Task& task, Heuristic& h, const LandmarkCount* lm, std::optional<Cost> bound,
+           bool noveltyQueue)
       : task_(task),
         h_(h),
         lm_(lm),
@@ -161,7 +120,10 @@ class LazyGbfs final : public Engine {
         space_(task),
         buffer_(task.numFacts()),
         bound_(bound),
-        open_(lm ? 4 : 2),
+        open_((lm ? 4 : 2) + (noveltyQueue ? 1 : 0)),
+        noveltyQueue_(noveltyQueue ? std::optional<std::size_t>(lm ? 4 : 2) : std::nullopt),
+        novelty_(task.numFacts(), /*pairs=*/false),
+        childBuffer_(task.numFacts()),
         isPreferred_(task.ops.size()) {}
 
   Step step() override {
@@ -258,12 +220,43 @@ class LazyGbfs final : public Engine {
         open_.push(3, Entry{hl, counter_++, id, op});
       }
     }
+    if (noveltyQueue_) pushNovel(id, s);
     for (OpId op : applicable_) {
       if (isPreferred_.has(op)) continue;
       open_.push(0, Entry{h, counter_++, id, op});
       if (lm_) open_.push(2, Entry{hl, counter_++, id, op});
     }
     return Step::Continue;
+  }
+
+  // The novelty queue: successors ordered by <novelty, #g> as in BFWS, so
+  // the search keeps expanding states that make a new fact true for their
+  // (#g, #r) partition while FF and the landmarks sit in a local minimum
+  // (depot p04: FF stays at 29 for 700k expansions without it). Successors
+  // are generated here to be measured, and evaluated only when popped, as
+  // in every lazy queue. Novelty of pairs is not measured: this queue pops
+  // one time in five and never runs out of novelty-1 entries, so pairs
+  // changed no expansion count on the IPC set and cost up to 3x the time.
+  void pushNovel(StateId id, StateView s) {
+    const std::int32_t goals = detail::goalsLeft(task_, s);
+    const StateId parent = space_.node(id).parent;
+    detail::PlanProgress::Mark m;
+    if (parent == kNoState || goals < marks_[parent].goalsLeft) {
+      h_.relaxedPlanFacts(planFacts_);
+      m = progress_.anchor(goals, planFacts_);
+    } else {
+      m = progress_.inherit(s, goals, marks_[parent]);
+    }
+    if (marks_.size() <= id) marks_.resize(static_cast<std::size_t>(id) + 1);
+    marks_[id] = m;
+    for (OpId op : applicable_) {
+      succ_.apply(s, op, childBuffer_);
+      const StateView c = childBuffer_.view();
+      const std::int32_t cg = detail::goalsLeft(task_, c);
+      const std::int32_t r = cg < goals ? 0 : progress_.count(c, m);
+      const Cost key = novelty_.measure(c, cg, r) * (Cost{1} << 32) + cg;
+      open_.push(*noveltyQueue_, Entry{key, counter_++, id, op});
+    }
   }
 
   const Task& task_;
@@ -274,6 +267,12 @@ class LazyGbfs final : public Engine {
   StateBuffer buffer_;
   std::optional<Cost> bound_;
   AlternationQueue<Entry> open_;
+  std::optional<std::size_t> noveltyQueue_;  // its index in open_
+  detail::NoveltyTable novelty_;
+  detail::PlanProgress progress_;
+  std::vector<detail::PlanProgress::Mark> marks_;  // per expanded state
+  std::vector<FactId> planFacts_;
+  StateBuffer childBuffer_;
   std::vector<OpId> preferred_, lmPreferred_, applicable_;
   OpMarks isPreferred_;
   std::vector<Word> acceptedSets_;
@@ -490,7 +489,7 @@ SearchResult runAnytime(const Task& task, const SearchOptions& opt) {
   auto ff = makeHeuristic("ff", task, CostType::PlusOne);
   const auto lm = std::make_unique<LandmarkCount>(task);
   {
-    LazyGbfs gbfs(task, *ffUnit, lm.get(), opt.costBound);
+    LazyGbfs gbfs(task, *ffUnit, lm.get(), opt.costBound, true);
     const SearchStatus st = drive(gbfs, opt, "anytime/gbfs", res.stats);
     if (st == SearchStatus::Solved) {
       found(*gbfs.plan, "gbfs");
@@ -542,10 +541,12 @@ SearchResult runSingle(const Task& task, const SearchOptions& opt) {
   // does: on cost domains (elevators) that finds plans far more reliably,
   // and the anytime planner improves cost afterwards.
   std::unique_ptr<LandmarkCount> lm;
-  if (p == "gbfs" || p == "gbfs-ff") {
+  if (p == "gbfs" || p == "gbfs-lm" || p == "gbfs-ff") {
     h = makeHeuristic("ff", task, CostType::Unit);
-    if (p == "gbfs") lm = std::make_unique<LandmarkCount>(task);
-    engine = std::make_unique<LazyGbfs>(task, *h, lm.get(), opt.costBound);
+    if (p != "gbfs-ff") lm = std::make_unique<LandmarkCount>(task);
+    engine = std::make_unique<LazyGbfs>(task, *h, lm.get(), opt.costBound, p == "gbfs");
+  } else if (p == "bfws") {
+    engine = detail::makeBfws(task, opt.costBound);
   } else if (p == "eager-gbfs") {
     h = makeHeuristic("ff", task, CostType::Unit);
     EagerSearch::Config cfg;
@@ -562,11 +563,13 @@ SearchResult runSingle(const Task& task, const SearchOptions& opt) {
     cfg.pruneWithH = true;
     engine = std::make_unique<EagerSearch>(task, *h, cfg, opt.costBound);
   }
-  res.heuristic = h->name() + (lm ? "+lmcount" : "");
+  res.heuristic = p == "bfws"   ? "novelty(#g,#r)"
+                  : p == "gbfs" ? "ff+lmcount+novelty"
+                                : h->name() + (lm ? "+lmcount" : "");
   res.status = drive(*engine, opt, p, res.stats);
   if (res.status == SearchStatus::Solved) {
     res.plan = engine->plan;
-    res.provedOptimal = h->admissible() && p.rfind("astar", 0) == 0;
+    res.provedOptimal = h && h->admissible() && p.rfind("astar", 0) == 0;
     if (opt.onPlan) opt.onPlan(*res.plan);
   }
   return res;

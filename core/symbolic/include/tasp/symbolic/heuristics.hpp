@@ -34,6 +34,10 @@ class Heuristic {
   // by the relaxation). `preferred`, when given and supported, receives the
   // operators the heuristic suggests (applicable in `s`).
   virtual Cost evaluate(StateView s, std::vector<OpId>* preferred) = 0;
+  // The facts the last evaluate()'s relaxed plan achieves (its subgoals
+  // that were false in the state), for heuristics that build one (FF);
+  // empty otherwise.
+  virtual void relaxedPlanFacts(std::vector<FactId>& out) const { out.clear(); }
   [[nodiscard]] virtual bool admissible() const = 0;
   [[nodiscard]] virtual std::string name() const = 0;
 };

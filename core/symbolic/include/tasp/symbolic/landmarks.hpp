@@ -9,6 +9,12 @@
 // achievers whose preconditions include their condition, which keeps the
 // sets sound (every listed fact really is a landmark).
 //
+// Orderings: natural ones (m is in l's label), and reasonable ones between
+// goals (Hoffmann, Porteous and Sebastia): when achieving goal b must
+// destroy goal a (they are mutex by h^2, or every achiever of b deletes a,
+// or needs or adds a fact mutex with a), b is ordered before a. Stacking
+// the top crate first is then not progress.
+//
 // The heuristic counts landmarks not yet accepted along the path to a state
 // (a landmark is accepted once it holds after all landmarks ordered before
 // it), plus accepted landmarks needed again: false goals, and false

@@ -4,9 +4,14 @@
 // Planners (by name, see plannerNames()):
 //   gbfs        lazy greedy best-first alternating FF and landmark-count queues,
 //               preferred operators in boosted queues (LAMA's first iteration
-//               without its cost handling; the satisficing default)
-//   gbfs-ff     the same with FF alone
+//               without its cost handling), plus a novelty queue that orders
+//               successors by BFWS novelty so local minima of FF and the
+//               landmarks are left (the satisficing default)
+//   gbfs-lm     the same without the novelty queue (LAMA's first iteration)
+//   gbfs-ff     FF alone, preferred operators, no landmarks, no novelty
 //   eager-gbfs  eager greedy best-first, FF, preferred operators
+//   bfws        best-first width search BFWS(f5): novelty over (#g, #r)
+//               partitions, FF's relaxed plan only at states that reduce #g
 //   astar       A* with LM-cut (optimal); h^max on tasks with conditional effects
 //   astar-hmax  A* with h^max (optimal)
 //   astar-blind A* without a heuristic (optimal)
