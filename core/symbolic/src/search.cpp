@@ -208,6 +208,7 @@ class LazyGbfs final : public Engine {
       progress = true;
     }
     if (progress) {
+      lastProgress_ = stats.expanded;
       open_.boost(1, 1000);
       if (lm_) open_.boost(3, 1000);
     }
@@ -220,7 +221,7 @@ class LazyGbfs final : public Engine {
         open_.push(3, Entry{hl, counter_++, id, op});
       }
     }
-    if (noveltyQueue_) pushNovel(id, s);
+    if (noveltyQueue_) pushNovel(id, s, stats.expanded - lastProgress_ >= kStallExpansions);
     for (OpId op : applicable_) {
       if (isPreferred_.has(op)) continue;
       open_.push(0, Entry{h, counter_++, id, op});
@@ -229,15 +230,22 @@ class LazyGbfs final : public Engine {
     return Step::Continue;
   }
 
+  // The novelty queue is fed once this many expansions passed without a new
+  // best h or landmark count: while the heuristics make progress it would
+  // only cost time (most IPC problems need fewer expansions in all).
+  static constexpr std::uint64_t kStallExpansions = 1000;
+
   // The novelty queue: successors ordered by <novelty, #g> as in BFWS, so
   // the search keeps expanding states that make a new fact true for their
   // (#g, #r) partition while FF and the landmarks sit in a local minimum
   // (depot p04: FF stays at 29 for 700k expansions without it). Successors
   // are generated here to be measured, and evaluated only when popped, as
   // in every lazy queue. Novelty of pairs is not measured: this queue pops
-  // one time in five and never runs out of novelty-1 entries, so pairs
-  // changed no expansion count on the IPC set and cost up to 3x the time.
-  void pushNovel(StateId id, StateView s) {
+  // at most one time in five and never ran out of novelty-1 entries: on the
+  // eight hardest IPC problems pairs changed no expansion count and cost up
+  // to 3.7 times the search time. Every expanded state gets its #r mark
+  // (cheap) so that a stall can start anywhere.
+  void pushNovel(StateId id, StateView s, bool stalled) {
     const std::int32_t goals = detail::goalsLeft(task_, s);
     const StateId parent = space_.node(id).parent;
     detail::PlanProgress::Mark m;
@@ -249,6 +257,7 @@ class LazyGbfs final : public Engine {
     }
     if (marks_.size() <= id) marks_.resize(static_cast<std::size_t>(id) + 1);
     marks_[id] = m;
+    if (!stalled) return;
     for (OpId op : applicable_) {
       succ_.apply(s, op, childBuffer_);
       const StateView c = childBuffer_.view();
@@ -277,6 +286,7 @@ class LazyGbfs final : public Engine {
   OpMarks isPreferred_;
   std::vector<Word> acceptedSets_;
   std::uint64_t counter_ = 0;
+  std::uint64_t lastProgress_ = 0;  // expansions at the last new best h or landmark count
   Cost bestH_ = kInfCost;
   Cost bestLm_ = kInfCost;
   bool started_ = false;
