@@ -122,7 +122,8 @@ class Exploration {
         factCost(r.numFacts + 2),
         supporter(r.numFacts + 2),
         unsat(r.rops.size()),
-        acc(r.rops.size()) {}
+        acc(r.rops.size()),
+        pcf(r.rops.size()) {}
 
   // Costs per relaxed operator in `ropCost`. With `stopAtGoal`, ends once the
   // goal fact is settled (enough for h^add/FF; LM-cut needs everything).
@@ -147,7 +148,10 @@ class Exploration {
       const Cost v = acc[r] + ropCost[r];
       for (const FactId* e = r_.effBegin(r); e != r_.effEnd(r); ++e) settle(*e, v, r);
     };
-    for (std::uint32_t r : r_.emptyPre) fire(r);
+    for (std::uint32_t r : r_.emptyPre) {
+      pcf[r] = r_.initFact;
+      fire(r);
+    }
     while (!heap_.empty()) {
       const auto [c, f] = heap_.top();
       heap_.pop();
@@ -155,7 +159,12 @@ class Exploration {
       if (f == r_.goalFact && stopAtGoal) break;
       for (std::uint32_t r : r_.preOf[f]) {
         acc[r] = useMax ? std::max(acc[r], c) : acc[r] + c;
-        if (--unsat[r] == 0) fire(r);
+        if (--unsat[r] == 0) {
+          // Facts leave the heap in cost order, so the last precondition
+          // settled is a most expensive one: h^max's choice for LM-cut.
+          pcf[r] = f;
+          fire(r);
+        }
       }
     }
   }
@@ -185,9 +194,17 @@ class Exploration {
       if (c > factCost[f]) continue;
       for (std::uint32_t r : r_.preOf[f]) {
         if (unsat[r] != 0 || acc[r] <= c) continue;
-        Cost m = 0;
-        for (const FactId* p = r_.preBegin(r); p != r_.preEnd(r); ++p)
-          m = std::max(m, factCost[*p]);
+        // f got cheaper: r's most expensive precondition may be another
+        // one now (at the same cost), or r itself gets cheaper.
+        Cost m = -1;
+        FactId arg = f;
+        for (const FactId* p = r_.preBegin(r); p != r_.preEnd(r); ++p) {
+          if (factCost[*p] > m) {
+            m = factCost[*p];
+            arg = *p;
+          }
+        }
+        pcf[r] = arg;
         if (m < acc[r]) {
           acc[r] = m;
           lower(r);
@@ -201,6 +218,10 @@ class Exploration {
   std::vector<std::uint32_t> supporter;
   std::vector<std::uint32_t> unsat;
   std::vector<Cost> acc;
+  // Per relaxed operator with all preconditions reached (h^max runs): a
+  // precondition of maximal cost (the initial fact for operators without
+  // any), kept up to date by decreaseMax.
+  std::vector<FactId> pcf;
 
  private:
   using Entry = std::pair<Cost, FactId>;
@@ -310,10 +331,6 @@ class LmCutHeuristic final : public Heuristic {
       : relax_(task, CostType::Normal),
         explore_(relax_),
         cost_(relax_.rops.size()),
-        pcf_(relax_.rops.size()),
-        pcfStart_(relax_.numFacts + 3),
-        pcfFill_(relax_.numFacts + 2),
-        pcfOps_(relax_.rops.size()),
         zone_(relax_.numFacts + 2),
         reached_(relax_.numFacts + 2),
         inCut_(relax_.rops.size(), 0) {}
@@ -324,33 +341,11 @@ class LmCutHeuristic final : public Heuristic {
     explore_.run(s, cost_, true, false);
     if (explore_.factCost[relax_.goalFact] >= kInf) return kDeadEnd;
     Cost h = 0;
-    const auto numROps = static_cast<std::uint32_t>(relax_.rops.size());
-    const FactId total = relax_.numFacts + 2;
     while (explore_.factCost[relax_.goalFact] > 0) {
-      // Precondition choice function: the most expensive precondition,
-      // grouped by that fact (counting sort into flat arrays).
-      std::fill(pcfStart_.begin(), pcfStart_.end(), 0);
-      for (std::uint32_t r = 0; r < numROps; ++r) {
-        if (explore_.unsat[r] != 0) {
-          pcf_[r] = kNoFact;
-          continue;
-        }
-        FactId best = relax_.initFact;
-        Cost bestCost = -1;
-        for (const FactId* p = relax_.preBegin(r); p != relax_.preEnd(r); ++p) {
-          if (explore_.factCost[*p] > bestCost) {
-            bestCost = explore_.factCost[*p];
-            best = *p;
-          }
-        }
-        pcf_[r] = best;
-        ++pcfStart_[best + 1];
-      }
-      for (FactId f = 0; f < total; ++f) pcfStart_[f + 1] += pcfStart_[f];
-      std::copy(pcfStart_.begin(), pcfStart_.end() - 1, pcfFill_.begin());
-      for (std::uint32_t r = 0; r < numROps; ++r) {
-        if (pcf_[r] != kNoFact) pcfOps_[pcfFill_[pcf_[r]]++] = r;
-      }
+      // Precondition choice function: the exploration keeps, per reached
+      // operator, a most expensive precondition (explore_.pcf), updated
+      // incrementally after every cut instead of recomputed for all.
+      const auto& pcf = explore_.pcf;
       // Goal zone: facts with a zero-cost path to the goal.
       std::fill(zone_.begin(), zone_.end(), 0);
       queue_.clear();
@@ -360,8 +355,8 @@ class LmCutHeuristic final : public Heuristic {
         const FactId f = queue_.back();
         queue_.pop_back();
         for (std::uint32_t r : relax_.achievers[f]) {
-          if (pcf_[r] == kNoFact || cost_[r] != 0) continue;
-          const FactId p = pcf_[r];
+          if (explore_.unsat[r] != 0 || cost_[r] != 0) continue;
+          const FactId p = pcf[r];
           if (!zone_[p]) {
             zone_[p] = 1;
             queue_.push_back(p);
@@ -384,8 +379,11 @@ class LmCutHeuristic final : public Heuristic {
       while (!queue_.empty()) {
         const FactId f = queue_.back();
         queue_.pop_back();
-        for (std::uint32_t k = pcfStart_[f]; k < pcfStart_[f + 1]; ++k) {
-          const std::uint32_t r = pcfOps_[k];
+        // Operators whose choice is f: those without preconditions for the
+        // initial fact, else those among f's consumers that chose it.
+        const auto& candidates = f == relax_.initFact ? relax_.emptyPre : relax_.preOf[f];
+        for (std::uint32_t r : candidates) {
+          if (explore_.unsat[r] != 0 || pcf[r] != f) continue;
           bool crosses = false;
           for (const FactId* e = relax_.effBegin(r); e != relax_.effEnd(r); ++e) {
             if (zone_[*e]) {
@@ -416,12 +414,9 @@ class LmCutHeuristic final : public Heuristic {
   [[nodiscard]] std::string name() const override { return "lmcut"; }
 
  private:
-  static constexpr FactId kNoFact = std::numeric_limits<FactId>::max();
   Relaxation relax_;
   Exploration explore_;
   std::vector<Cost> cost_;
-  std::vector<FactId> pcf_;
-  std::vector<std::uint32_t> pcfStart_, pcfFill_, pcfOps_;  // ops grouped by pcf
   std::vector<char> zone_, reached_, inCut_;
   std::vector<FactId> queue_;
   std::vector<std::uint32_t> cut_;
