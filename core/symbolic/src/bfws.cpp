@@ -91,9 +91,8 @@ class Bfws final : public Engine {
     for (OpId op : applicable_) {
       const Cost g = space_.node(id).g + task_.ops[op].cost;
       if (bound_ && g >= *bound_) continue;
-      succ_.apply(space_.registry.get(id), op, buffer_);
       bool isNew = false;
-      const StateId sid = space_.registry.insert(buffer_.view(), isNew);
+      const StateId sid = space_.successor(succ_, id, op, buffer_, isNew);
       ++stats.generated;
       if (!isNew) continue;
       Node& n = space_.node(sid);

@@ -45,6 +45,14 @@ class SearchSpace {
     node(id).g = 0;
     return id;
   }
+  // Applies `op` to state `parent`, writing the result into `out`, and
+  // registers it; `isNew` says whether it had not been seen before.
+  StateId successor(const SuccessorGenerator& succ, StateId parent, OpId op, StateBuffer& out,
+                    bool& isNew) {
+    succ.apply(registry.get(parent), op, out);
+    isNew = false;
+    return registry.insert(out.view(), isNew);
+  }
   Plan planTo(const Task& task, StateId goal) {
     Plan p;
     for (StateId s = goal; nodes[s].parent != kNoState; s = nodes[s].parent) {

@@ -100,9 +100,7 @@ bool interferes(FactId a, FactId b, const Mutexes& mx, const AchieverSummary& of
 // a, b is ordered before a, so a goal reached too early is not accepted
 // (stacking the top crate first counts as not done). Orderings that would
 // close a cycle are left out; a cycle would make both unacceptable.
-void addReasonableGoalOrderings(const Task& task, const std::vector<Achiever>& achievers,
-                                const std::vector<std::vector<std::uint32_t>>& achieversOf,
-                                const std::vector<char>& reached,
+void addReasonableGoalOrderings(const Task& task, const std::vector<AchieverSummary>& summary,
                                 const std::vector<FactId>& landmarks,
                                 const std::vector<char>& isGoal,
                                 std::vector<std::vector<std::uint32_t>>& before) {
@@ -112,9 +110,6 @@ void addReasonableGoalOrderings(const Task& task, const std::vector<Achiever>& a
   }
   if (goals.size() < 2 || landmarks.size() > kMaxOrdered) return;
   const Mutexes mx(task);
-  std::vector<AchieverSummary> summary(landmarks.size());
-  for (std::uint32_t ib : goals)
-    summary[ib] = summarise(achievers, achieversOf[landmarks[ib]], reached);
   // Is `to` ordered (transitively) before `from`?
   std::vector<char> seen(landmarks.size());
   auto orderedBefore = [&](std::uint32_t to, std::uint32_t from) {
@@ -258,30 +253,22 @@ LandmarkCount::LandmarkCount(const Task& task) : task_(task) {
       }
     }
   }
-  addReasonableGoalOrderings(task, achievers, achieversOf, reached, landmarks_, isGoal_, before_);
+  // What each landmark's reachable achievers share, for the orderings and
+  // the greedy-necessary predecessors alike.
+  std::vector<AchieverSummary> summary(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    summary[i] = summarise(achievers, achieversOf[landmarks_[i]], reached);
+  }
+  addReasonableGoalOrderings(task, summary, landmarks_, isGoal_, before_);
   // Greedy-necessary predecessors: landmarks that every achiever of l needs
   // as a precondition, so they must hold right before l is achieved.
   necessary_.assign(k, {});
   for (std::size_t i = 0; i < k; ++i) {
     const FactId l = landmarks_[i];
     if (std::find(task.init.begin(), task.init.end(), l) != task.init.end()) continue;
-    std::vector<int> count(k, 0);
-    int achieverCount = 0;
-    for (std::uint32_t ai : achieversOf[l]) {
-      const Achiever& a = achievers[ai];
-      bool reachable = true;
-      for (FactId p : a.pre) reachable = reachable && reached[p];
-      if (!reachable) continue;
-      ++achieverCount;
-      std::vector<FactId> pre = a.pre;
-      std::sort(pre.begin(), pre.end());
-      pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
-      for (FactId p : pre) {
-        if (landmarkIndex_[p] >= 0) ++count[static_cast<std::size_t>(landmarkIndex_[p])];
-      }
-    }
-    for (std::size_t j = 0; j < k && achieverCount > 0; ++j) {
-      if (count[j] == achieverCount && j != i) {
+    for (FactId p : summary[i].allPre) {
+      const int j = landmarkIndex_[p];
+      if (j >= 0 && static_cast<std::size_t>(j) != i) {
         necessary_[i].push_back(static_cast<std::uint32_t>(j));
       }
     }

@@ -32,6 +32,7 @@ Mutexes::Mutexes(const Task& task) {
     r.add.erase(std::unique(r.add.begin(), r.add.end()), r.add.end());
     if (r.add.empty()) continue;  // reaches no new fact and no new pair
     r.keepMask.assign(words_, ~Word{0});
+    if (n % 64 != 0) r.keepMask.back() = (Word{1} << (n % 64)) - 1;  // no bits past the facts
     for (FactId f : r.add) r.keepMask[f >> 6] &= ~(Word{1} << (f & 63));
     for (FactId f : op.del) r.keepMask[f >> 6] &= ~(Word{1} << (f & 63));
     work += (r.pre.size() + r.add.size() + 1) * words_;
@@ -71,19 +72,16 @@ Mutexes::Mutexes(const Task& task) {
       for (FactId a : r.add) {
         for (FactId b : r.add) setPair(a, b);
       }
-      // Facts that survive the operator and can hold with all its preconditions.
+      // Facts that survive the operator and can hold with all its
+      // preconditions (without any, every reachable fact can).
       std::copy(r.keepMask.begin(), r.keepMask.end(), survivors.begin());
       for (FactId p : r.pre) {
         const Word* rp = row(p);
         for (std::size_t w = 0; w < words_; ++w) survivors[w] &= rp[w];
       }
       if (r.pre.empty()) {
-        // No precondition constrains them: every reachable fact survives.
-        for (std::size_t w = 0; w < words_; ++w) survivors[w] = 0;
         for (FactId f = 0; f < n; ++f) {
-          if (has(f, f) && ((r.keepMask[f >> 6] >> (f & 63)) & 1U)) {
-            survivors[f >> 6] |= Word{1} << (f & 63);
-          }
+          if (!has(f, f)) survivors[f >> 6] &= ~(Word{1} << (f & 63));
         }
       }
       // Record {a, f} in both rows; only pairs new to row a need mirroring,

@@ -134,9 +134,8 @@ class LazyGbfs final : public Engine {
       (void)order;
       const Cost g = space_.node(parent).g + task_.ops[op].cost;
       if (bound_ && g >= *bound_) continue;
-      succ_.apply(space_.registry.get(parent), op, buffer_);
       bool isNew = false;
-      const StateId id = space_.registry.insert(buffer_.view(), isNew);
+      const StateId id = space_.successor(succ_, parent, op, buffer_, isNew);
       ++stats.generated;
       Node& n = space_.node(id);
       if (n.closed) continue;
@@ -346,9 +345,8 @@ class EagerSearch final : public Engine {
       for (OpId op : applicable_) {
         const Cost ng = parentG + task_.ops[op].cost;
         if (bound_ && ng >= *bound_) continue;
-        succ_.apply(space_.registry.get(id), op, buffer_);
         bool isNew = false;
-        const StateId sid = space_.registry.insert(buffer_.view(), isNew);
+        const StateId sid = space_.successor(succ_, id, op, buffer_, isNew);
         ++stats.generated;
         Node& m = space_.node(sid);
         if (isNew) {
