@@ -14,6 +14,9 @@ set(allowed_collision "common;scene")
 set(allowed_motion "common;scene;collision")
 set(allowed_skills "common;scene;collision;motion")
 set(allowed_project "common;pddl;scene;skills")
+# Batch files reuse the project loader's YAML reader (core/scene detail) and
+# the planner option table (core/project); runs are processes, not calls.
+set(allowed_batch "common;scene;project")
 set(allowed_tamp "common;pddl;validate;symbolic;grounding;scene;collision;motion;skills;project")
 # The verifier checks refinement's results, so it shares none of its code:
 # from core/skills only the two data headers (envelopes and skill

@@ -1,11 +1,11 @@
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-add_executable(tasp main.cpp commands.cpp files.cpp geometry_commands.cpp ik_command.cpp limits.cpp
+add_executable(tasp main.cpp batch_command.cpp commands.cpp files.cpp geometry_commands.cpp ik_command.cpp limits.cpp
                     plan_commands.cpp verify_command.cpp)
 target_link_libraries(tasp PRIVATE tasp_build_flags tasp::pddl tasp::validate tasp::grounding
                       tasp::symbolic tasp::scene tasp::collision tasp::motion tasp::project
-                      tasp::tamp tasp::verify CLI11::CLI11
+                      tasp::tamp tasp::verify tasp::batch CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 # tasp_version.hpp: version and git revision for --version.
 target_include_directories(tasp PRIVATE ${TASP_GENERATED_DIR})

@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "batch_command.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "geometry_commands.hpp"
@@ -261,6 +262,9 @@ int main(int argc, char** argv) {
   planCmd->add_flag("--anytime", po.anytime,
                     "After the first refined plan, look for ones with fewer actions until none "
                     "exists or the time limit is reached; --out is rewritten on every better plan");
+  planCmd->add_option("--set", po.sets,
+                      "Override a planner setting of the project, KEY=VALUE (repeatable; keys as "
+                      "in the project file's planner: mapping, e.g. task_planner=bfws)");
   bool noCheck = false;
   planCmd->add_flag("--no-check", noCheck,
                     "Skip the independent verification (tasp verify) of the refined plan");
@@ -330,6 +334,39 @@ int main(int argc, char** argv) {
   std::vector<std::string> projectCheckPackages;
   packagePath(projectCheck, projectCheckPackages);
 
+  BatchRunOptions bo;
+  auto* batchCmd = app.add_subcommand(
+      "batch",
+      "Many planner runs from a batch file: projects x seeds x settings (each run its "
+      "own process), their status and their results");
+  batchCmd->require_subcommand(1);
+  auto* batchRun = batchCmd->add_subcommand(
+      "run",
+      "Run every run of a batch file on this machine, one process per run; results in "
+      "OUT/results.jsonl (docs/batch-format.md)");
+  batchRun->add_option("file", bo.file, "Batch file (YAML, docs/batch-format.md)")->required();
+  batchRun->add_option("-j,--jobs", bo.jobs, "Runs at a time (default: the number of cores)")
+      ->check(CLI::PositiveNumber);
+  batchRun->add_flag("--resume", bo.resume,
+                     "Skip the runs OUT/results.jsonl already holds and run the others");
+  batchRun->add_flag("--keep-plans", bo.keepPlans,
+                     "Keep each run's plan.json, log.json and output under OUT/runs/<id>/");
+  batchRun->add_flag("--allow-programs", bo.allowPrograms,
+                     "Start the runs through the batch file's `wrapper` without asking "
+                     "(otherwise its command line must be in the trust file)");
+  batchRun->footer(kExitCodes);
+  std::string batchOut;
+  auto* batchStatus = batchCmd->add_subcommand(
+      "status", "Count a batch's results by status and list the runs not recorded yet");
+  batchStatus->add_option("out", batchOut, "The batch's output folder")->required();
+  std::string collectFormat = "json";
+  auto* batchCollect =
+      batchCmd->add_subcommand("collect", "Every run's result of a batch as one table on stdout");
+  batchCollect->add_option("out", batchOut, "The batch's output folder")->required();
+  batchCollect->add_option("--format", collectFormat, "json (an array) or csv")
+      ->check(CLI::IsMember({"json", "csv"}))
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const ListPlanners&) {
@@ -375,6 +412,9 @@ int main(int argc, char** argv) {
       return runExecute(eo, stop.token());
     }
     if (*ikCmd) return runIk(io, stop.token());
+    if (*batchRun) return runBatchRun(bo, stop.token());
+    if (*batchStatus) return runBatchStatus(batchOut);
+    if (*batchCollect) return runBatchCollect(batchOut, collectFormat);
     if (*motionCmd) {
       if (mo.goal.empty() == mo.pose.empty()) {
         std::cerr << "tasp: error: give exactly one of --goal and --pose\n";

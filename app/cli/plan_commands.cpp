@@ -1,5 +1,6 @@
 #include "plan_commands.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,10 +12,13 @@
 #include "files.hpp"
 #include "tasp/collision/collision.hpp"
 #include "tasp/common/files.hpp"
+#include "tasp/motion/motion.hpp"
+#include "tasp/project/planner_options.hpp"
 #include "tasp/project/project.hpp"
 #include "tasp/project/trust.hpp"
 #include "tasp/scene/mesh.hpp"
 #include "tasp/scene/package_resolver.hpp"
+#include "tasp/symbolic/search.hpp"
 #include "tasp/tamp/tamp.hpp"
 #include "tasp/verify/verify.hpp"
 
@@ -152,7 +156,31 @@ void printPrograms(const std::vector<project::ProgramUse>& uses,
               << "\n";
 }
 
+// Applies `--set KEY=VALUE` overrides to the loaded project's planner
+// settings; "" or what is wrong with one of them.
+std::string applySettings(const std::vector<std::string>& sets, project::PlannerSettings& s) {
+  for (const std::string& kv : sets) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) return "--set takes KEY=VALUE, got " + tasp::quoted(kv);
+    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+    for (const auto& o : project::plannerOptions()) {
+      if (o.key != key || o.kind != project::PlannerOption::Kind::Choice) continue;
+      const auto names = plannerChoices(o.choicesOf);
+      if (std::find(names.begin(), names.end(), value) == names.end())
+        return tasp::quoted(value) + " is not a " + o.label + " (--set " + key + "=...)";
+    }
+    if (auto why = project::setOptionValue(s, key, value)) return *why + " (--set)";
+  }
+  return "";
+}
+
 }  // namespace
+
+std::vector<std::string> plannerChoices(const std::string& choicesOf) {
+  if (choicesOf == "task_planners") return symbolic::plannerNames();
+  if (choicesOf == "motion_planners") return motion::plannerNames();
+  return {};
+}
 
 int runProjectCheck(const std::string& path, const std::vector<std::string>& packagePaths,
                     const StopToken& stop) {
@@ -188,6 +216,10 @@ int runPlan(const PlanCommandOptions& o, const StopToken& stop) {
   scene::MeshCache meshes;
   project::LoadedProject lp;
   if (auto rc = loadProjectOrFail(o.project, o.packagePaths, meshes, stop, lp)) return *rc;
+  if (std::string why = applySettings(o.sets, lp.project->planner); !why.empty()) {
+    std::cerr << "tasp plan: error: " << why << "\n";
+    return kUsageError;
+  }
 
   tamp::PlanOptions po;
   po.budget = Budget().withToken(stop);

@@ -19,7 +19,12 @@ struct PlanCommandOptions {
   bool check = true;     // verify the written plan with the independent verifier (core/verify)
   bool verbose = false;  // progress events on stderr
   std::vector<std::string> packagePaths;  // --package-path, in order
+  // --set KEY=VALUE: planner settings of the project overridden by key
+  // (project::plannerOptions(), the table the studio's form is made from).
+  std::vector<std::string> sets;
 };
+// The names a planner setting of kind Choice accepts (task or motion planners).
+std::vector<std::string> plannerChoices(const std::string& choicesOf);
 int runPlan(const PlanCommandOptions& o, const StopToken& stop);
 
 struct ExecuteCommandOptions {

@@ -1,0 +1,149 @@
+#include "batch_command.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "exit_codes.hpp"
+#include "plan_commands.hpp"
+#include "tasp/batch/batch_file.hpp"
+#include "tasp/batch/pool.hpp"
+#include "tasp/batch/run_record.hpp"
+#include "tasp/project/trust.hpp"
+
+namespace tasp::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string clock(double s) {
+  if (!(s >= 0) || s > 1e7) return "--:--:--";
+  const long t = static_cast<long>(s + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%02ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+  return buf;
+}
+
+std::string fixed(double v, int digits) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+// The executable a run starts: this very `tasp` (a PATH lookup could find
+// another version).
+std::string selfExecutable() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("/proc/self/exe") : p.string();
+}
+
+}  // namespace
+
+int runBatchRun(const BatchRunOptions& o, const StopToken& stop) {
+  const batch::LoadedBatch lb = batch::loadBatchFile(o.file, plannerChoices);
+  if (!lb.diagnostics.empty()) std::cerr << lb.diagnostics.formatAll();
+  if (!lb.file) return kInputError;
+  const batch::BatchFile& file = *lb.file;
+  // Consent: a wrapper is a program the batch file makes us run.
+  if (!file.wrapper.empty() && !o.allowPrograms) {
+    const std::vector<std::string> args(file.wrapper.begin() + 1, file.wrapper.end());
+    const std::string line = project::commandLine(file.wrapper.front(), args);
+    const project::TrustList trusted = project::readTrustFile(project::trustFilePath());
+    if (!trusted.error.empty()) std::cerr << "tasp batch: warning: " << trusted.error << "\n";
+    if (!trusted.commandLines.count(line)) {
+      std::cerr << o.file << ": error: the batch file starts every run through a program you "
+                << "have not allowed; nothing was run:\n  " << line << "\n"
+                << "tasp batch: run it with --allow-programs, or add that line to "
+                << (project::trustFilePath().empty() ? std::string("the trust file")
+                                                     : project::trustFilePath())
+                << "\n";
+      return kNotTrusted;
+    }
+  }
+  batch::PoolOptions po;
+  po.taspExecutable = selfExecutable();
+  po.jobs =
+      o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  po.resume = o.resume;
+  po.keepPlans = o.keepPlans;
+  po.stop = stop;
+  const bool tty = ::isatty(2) == 1;
+  bool drewLine = false;
+  po.progress = [&](const batch::PoolProgress& p) {
+    const double rate = p.elapsed > 0 ? p.done / p.elapsed : 0;  // runs per second
+    const double eta = rate > 0 ? (p.total - p.done) / rate : -1;
+    const batch::RunRecord& r = *p.finished;
+    if (tty) {
+      if (r.status != batch::RunStatus::Ok) {
+        std::cerr << "\r\033[K" << r.id << ": " << batch::toString(r.status)
+                  << (r.message.empty() ? "" : ": " + r.message) << "\n";
+      }
+      std::cerr << "\r\033[K[" << p.done << "/" << p.total << "] " << fixed(rate * 60, 1)
+                << " runs/min, ETA " << clock(eta) << ", " << p.failures << " failed" << std::flush;
+      drewLine = true;
+    } else {
+      std::cerr << "tasp batch: [" << p.done << "/" << p.total << "] " << r.id << " "
+                << batch::toString(r.status) << " " << fixed(r.wallSeconds, 2) << " s"
+                << (r.message.empty() ? "" : " (" + r.message + ")") << "\n";
+    }
+  };
+  std::cerr << "tasp batch: " << batch::expandRuns(file).size() << " runs, " << po.jobs
+            << " at a time, into " << file.output << "\n";
+  const batch::PoolResult r = batch::runPool(file, po);
+  if (drewLine) std::cerr << "\n";
+  if (!r.error.empty()) {
+    std::cerr << "tasp batch: error: " << r.error << "\n";
+    return kOutputError;
+  }
+  std::cerr << "tasp batch: " << r.ran << " runs done, " << r.failures << " not ok"
+            << (r.skipped ? ", " + std::to_string(r.skipped) + " already done (--resume)" : "")
+            << (r.stopped ? "; stopped: the unfinished runs were not recorded (--resume runs them)"
+                          : "")
+            << "; results in " << (fs::path(file.output) / "results.jsonl").string() << "\n";
+  if (r.stopped) return kCancelled;
+  return kSuccess;
+}
+
+int runBatchStatus(const std::string& out) {
+  const batch::Manifest m = batch::readManifest((fs::path(out) / "runs.json").string());
+  if (!m.error.empty()) {
+    std::cerr << "tasp batch status: error: " << m.error << "\n";
+    return kInputError;
+  }
+  const batch::ResultsFile rf = batch::readResults((fs::path(out) / "results.jsonl").string());
+  for (const auto& e : rf.errors) std::cerr << e << "\n";
+  std::map<std::string, std::size_t> counts;
+  std::set<std::string> have;
+  for (const auto& r : rf.records) {
+    have.insert(r.id);
+    ++counts[batch::toString(r.status)];
+  }
+  std::vector<std::string> missing;
+  for (const auto& r : m.runs)
+    if (!have.count(r.id)) missing.push_back(r.id);
+  std::cout << "runs: " << m.runs.size() << ", recorded: " << (m.runs.size() - missing.size())
+            << ", missing: " << missing.size() << "\n";
+  for (const char* s : {"ok", "failed", "timeout", "crash", "memory", "bad-input"})
+    std::cout << "  " << s << ": " << counts[s] << "\n";
+  for (const auto& id : missing) std::cout << "missing " << id << "\n";
+  return rf.errors.empty() ? kSuccess : kInputError;
+}
+
+int runBatchCollect(const std::string& out, const std::string& format) {
+  const batch::ResultsFile rf = batch::readResults((fs::path(out) / "results.jsonl").string());
+  for (const auto& e : rf.errors) std::cerr << e << "\n";
+  if (!fs::exists(fs::path(out) / "results.jsonl")) {
+    std::cerr << "tasp batch collect: error: " << out << " holds no results.jsonl\n";
+    return kInputError;
+  }
+  std::cout << (format == "csv" ? batch::resultsCsv(rf.records) : batch::resultsJson(rf.records));
+  return rf.errors.empty() ? kSuccess : kInputError;
+}
+
+}  // namespace tasp::cli
