@@ -125,3 +125,14 @@ gtest_discover_tests(generality_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 150
 if(TASP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(hostile_test PRIVATE -Wno-maybe-uninitialized)
 endif()
+
+# `tasp batch` on the local pool (issue 19).
+add_executable(batch_cli_test batch_cli_test.cpp)
+target_link_libraries(batch_cli_test PRIVATE tasp_build_flags GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(batch_cli_test PRIVATE TASP_CLI="$<TARGET_FILE:tasp>"
+                                                  TASP_SANITIZED=$<BOOL:${TASP_SANITIZE}>
+                                                  TASP_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
+                                                  TASP_PROJECTS="${CMAKE_SOURCE_DIR}/projects")
+add_dependencies(batch_cli_test tasp)
+gtest_discover_tests(batch_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

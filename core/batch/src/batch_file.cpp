@@ -305,8 +305,9 @@ class BatchLoader {
           const auto names = choices_(option->choicesOf);
           if (std::find(names.begin(), names.end(), text) == names.end()) {
             std::vector<std::string_view> keys(names.begin(), names.end());
-            r_.error(item.mark, tasp::quoted(text) + " is not a " + option->label +
-                                    "; expected one of " + scene::detail::joined(Keys(keys)));
+            r_.error(item.mark, "`" + e.key + "` must be one of " +
+                                    scene::detail::joined(Keys(keys)) + ", got " +
+                                    tasp::quoted(text));
             continue;
           }
         }
