@@ -13,7 +13,9 @@
 #include "plan_commands.hpp"
 #include "tasp/batch/batch_file.hpp"
 #include "tasp/batch/pool.hpp"
+#include "tasp/batch/report.hpp"
 #include "tasp/batch/run_record.hpp"
+#include "tasp/common/files.hpp"
 #include "tasp/project/trust.hpp"
 
 namespace tasp::cli {
@@ -143,6 +145,27 @@ int runBatchCollect(const std::string& out, const std::string& format) {
     return kInputError;
   }
   std::cout << (format == "csv" ? batch::resultsCsv(rf.records) : batch::resultsJson(rf.records));
+  return rf.errors.empty() ? kSuccess : kInputError;
+}
+
+int runBatchReport(const std::string& out, const std::string& htmlFile) {
+  const fs::path results = fs::path(out) / "results.jsonl";
+  if (!fs::exists(results)) {
+    std::cerr << "tasp batch report: error: " << out << " holds no results.jsonl\n";
+    return kInputError;
+  }
+  const batch::ResultsFile rf = batch::readResults(results.string());
+  for (const auto& e : rf.errors) std::cerr << e << "\n";
+  const auto rows = batch::reportRows(rf.records);
+  std::cout << batch::reportText(rows);
+  if (!htmlFile.empty()) {
+    if (std::string why = writeFileAtomically(
+            htmlFile, batch::reportHtml(rows, rf.records, "tasp batch report: " + out));
+        !why.empty()) {
+      std::cerr << "tasp batch report: error: " << why << "\n";
+      return kOutputError;
+    }
+  }
   return rf.errors.empty() ? kSuccess : kInputError;
 }
 

@@ -17,5 +17,8 @@ struct BatchRunOptions {
 int runBatchRun(const BatchRunOptions& o, const StopToken& stop);
 int runBatchStatus(const std::string& out);
 int runBatchCollect(const std::string& out, const std::string& format);
+// The table per task x setting combination on stdout; with `html`, also
+// that page.
+int runBatchReport(const std::string& out, const std::string& html);
 
 }  // namespace tasp::cli

@@ -366,6 +366,13 @@ int main(int argc, char** argv) {
   batchCollect->add_option("--format", collectFormat, "json (an array) or csv")
       ->check(CLI::IsMember({"json", "csv"}))
       ->capture_default_str();
+  std::string reportHtml;
+  auto* batchReport = batchCmd->add_subcommand(
+      "report",
+      "A batch's results per project and setting combination: runs, solved, median, "
+      "IQR and p90 time, plan length, attempts, learned facts");
+  batchReport->add_option("out", batchOut, "The batch's output folder")->required();
+  batchReport->add_option("--html", reportHtml, "Also write the table as an HTML page here");
 
   try {
     app.parse(argc, argv);
@@ -415,6 +422,7 @@ int main(int argc, char** argv) {
     if (*batchRun) return runBatchRun(bo, stop.token());
     if (*batchStatus) return runBatchStatus(batchOut);
     if (*batchCollect) return runBatchCollect(batchOut, collectFormat);
+    if (*batchReport) return runBatchReport(batchOut, reportHtml);
     if (*motionCmd) {
       if (mo.goal.empty() == mo.pose.empty()) {
         std::cerr << "tasp: error: give exactly one of --goal and --pose\n";

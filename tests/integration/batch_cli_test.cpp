@@ -267,6 +267,22 @@ TEST(BatchRun, PddlTaskRunsAsSolveAndItsPlanValidates) {
   }
 }
 
+// The report of a fixed results file (tests/data/batch/fixed, its figures
+// worked out by hand in its README) is the stored table.
+TEST(BatchReport, FixedResultsGiveTheStoredTable) {
+  const fs::path fixed = kData / "batch" / "fixed";
+  const fs::path d = freshDir("report");
+  const auto r = tasp({"batch", "report", fixed.string(), "--html", (d / "r.html").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, slurp(fixed / "report.txt"));
+  const std::string page = slurp(d / "r.html");
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+  std::size_t rows = 0;
+  for (auto at = page.find("<tr>"); at != std::string::npos; at = page.find("<tr>", at + 1)) ++rows;
+  EXPECT_EQ(rows, 5u) << "a header and one row per project x setting";
+  EXPECT_NE(page.find("(blocks a b) x2, (blocks c d) x1"), std::string::npos);
+}
+
 // Bad batch files: each a located error naming the mistake, nothing run.
 TEST(BatchFile, MistakesAreLocatedErrors) {
   const fs::path d = freshDir("diag");
