@@ -127,7 +127,9 @@ TEST(BatchRun, CrashHangAndBadProjectAreRecordedWhileTheOthersComplete) {
   const fs::path d = freshDir("faults");
   write(d / "wrap.sh", kFaultWrapper);
   fs::permissions(d / "wrap.sh", fs::perms::owner_all);
-  const double limit = 2;
+  // Long enough for the runs that do plan (about a second each, several
+  // under the sanitizers); the hung run is killed a few seconds after it.
+  const double limit = TASP_SANITIZED ? 40 : 8;
   write(d / "b.yaml", twoProjects() + "  - " +
                           (kData / "projects" / "bad" / "wrong-arity.yaml").string() +
                           "\nseeds: [1, 2]\ntime_limit: " + std::to_string(limit) +
@@ -265,6 +267,37 @@ TEST(BatchRun, PddlTaskRunsAsSolveAndItsPlanValidates) {
                          (blocks / "problem.pddl").string(), plan.string()});
     EXPECT_EQ(v.code, 0) << v.out << v.err;
   }
+}
+
+// `tasp plan --set`, the override a batch run is given: checked against the
+// planner option table like the project file's own `planner:` values.
+TEST(PlanSet, OverridesAreCheckedLikeTheProjectFile) {
+  const std::string p = (kProjects / "panda-sussman").string();
+  const auto bad = tasp({"plan", p, "--set", "task_planner=nope"});
+  EXPECT_EQ(bad.code, 30) << bad.err;
+  EXPECT_NE(bad.err.find("`nope` is not a Task planner"), std::string::npos) << bad.err;
+  const auto range = tasp({"plan", p, "--set", "samples_per_action=0"});
+  EXPECT_EQ(range.code, 30) << range.err;
+  EXPECT_NE(range.err.find("`samples_per_action` must be in [1, 100000], got 0"), std::string::npos)
+      << range.err;
+  const auto unknown = tasp({"plan", p, "--set", "colour=red"});
+  EXPECT_EQ(unknown.code, 30);
+  EXPECT_NE(unknown.err.find("unknown planner setting `colour`"), std::string::npos);
+  const auto noEq = tasp({"plan", p, "--set", "anytime"});
+  EXPECT_EQ(noEq.code, 30);
+  EXPECT_NE(noEq.err.find("KEY=VALUE"), std::string::npos);
+  // A setting that changes what is written: failure reasoning off means
+  // nothing is learned on obstacle-first, which needs a learned fact.
+  const fs::path d = freshDir("planset");
+  const auto off = tasp({"plan", (kProjects / "obstacle-first").string(), "--set",
+                         "failure_reasoning=false", "--out", (d / "off").string()});
+  const auto on =
+      tasp({"plan", (kProjects / "obstacle-first").string(), "--out", (d / "on").string()});
+  ASSERT_EQ(on.code, 0) << on.err;
+  const json logOn = json::parse(slurp(d / "on" / "log.json"));
+  const json logOff = json::parse(slurp(d / "off" / "log.json"));
+  EXPECT_FALSE(logOn["learned"].empty());
+  EXPECT_TRUE(logOff["learned"].empty()) << "--set failure_reasoning=false took effect";
 }
 
 // The report of a fixed results file (tests/data/batch/fixed, its figures

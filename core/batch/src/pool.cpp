@@ -9,6 +9,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -301,10 +302,14 @@ PoolResult runPool(const BatchFile& file, const PoolOptions& o) {
     }
     const rlim_t limit = static_cast<rlim_t>(file.memoryLimitMb * 1024.0 * 1024.0);
     job.start = Clock::now();
+    const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid == 0) {
       // Only async-signal-safe calls from here to exec.
       ::setpgid(0, 0);
+      // A pool that dies (killed, or a second Ctrl-C) takes its runs along.
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) ::_exit(kExitCannotStart);
       ::dup2(inFd, 0);
       ::dup2(outFd, 1);
       ::dup2(errFd, 2);
