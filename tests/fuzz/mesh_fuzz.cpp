@@ -1,16 +1,17 @@
 // libFuzzer target: mesh import on arbitrary bytes. The first byte picks
-// the format (COLLADA, STL, OBJ). Always: our pre-checks (mesh_precheck.hpp),
-// which must neither crash nor hang on anything. With TASP_FUZZ_ASSIMP=1
-// also the whole import (pre-checks, then assimp's importer, from a scratch
-// file of that extension, because the loader reads files only).
+// the format (COLLADA, STL, OBJ). Our pre-checks (mesh_precheck.hpp) run on
+// the bytes directly; then the whole import (pre-checks, then assimp's
+// importer in its forked, bounded copy of the process) from a scratch file
+// of that extension, because the loader reads files only. Neither may crash
+// or hang this process on anything.
 //
-// Why assimp is not fuzzed by default: Debian 12's assimp 5.2 crashes on
-// fuzzed input the pre-checks cannot foresee. mesh_fuzz found two SEGVs
-// inside libassimp within 60 s each: an OBJ face naming an undefined vertex,
-// which the OBJ pre-check now refuses, and a COLLADA file with a corrupted
-// attribute name. Such a file still crashes `tasp` (issue 15: import in a
-// child process is the fix, not done yet). CI runs the default; the long
-// run is `TASP_FUZZ_ASSIMP=1 packaging/dev.sh fuzz mesh_fuzz 3600`.
+// Debian 12's assimp 5.2 crashes on fuzzed input: mesh_fuzz found SEGVs
+// inside libassimp within a minute (an OBJ face naming an undefined vertex,
+// now refused by the OBJ pre-check; a COLLADA float_array shorter than its
+// accessor, tests/data/hostile/mesh/importer_crash.dae) and files that make
+// it allocate gigabytes. Those end the importer's copy, not the fuzzer,
+// since the import runs isolated (tasp/common/isolated_call.hpp).
+// TASP_FUZZ_ASSIMP=0 fuzzes the pre-checks only (much faster: no fork).
 #include <unistd.h>
 
 #include <cstddef>
@@ -28,6 +29,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   limits.maxTriangles = 20'000;
   limits.maxNodes = 2'000;
   limits.maxDepth = 50;
+  limits.importSeconds = 10;
+  limits.importMemoryBytes = std::size_t{1} << 30;
   const std::string_view text(reinterpret_cast<const char*>(data + 1), size - 1);
   switch (data[0] % 3) {
     case 0: (void)tasp::scene::detail::precheckCollada(text, limits); break;
@@ -36,7 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   static const bool withAssimp = [] {
     const char* v = std::getenv("TASP_FUZZ_ASSIMP");
-    return v && std::string(v) == "1";
+    return !(v && std::string(v) == "0");
   }();
   if (!withAssimp) return 0;
   static const char* kExtensions[] = {".dae", ".stl", ".obj"};

@@ -54,3 +54,5 @@ tasp_unit_test(verify_reader_test SOURCES verify_reader_test.cpp
 # IK near the seed, Cartesian paths, pick family (issue 20).
 tasp_unit_test(ik_test SOURCES ik_test.cpp LIBS tasp::motion tasp::collision tasp::scene)
 target_compile_definitions(ik_test PRIVATE TASP_MODELS="${CMAKE_SOURCE_DIR}/projects/models")
+# Work in a forked, bounded copy of the process (assimp's mesh import).
+tasp_unit_test(isolated_call_test SOURCES isolated_call_test.cpp LIBS tasp::common)

@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <array>
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cstdint>
@@ -22,6 +23,7 @@
 #include "mesh_precheck.hpp"
 #include "tasp/common/diagnostics.hpp"
 #include "tasp/common/files.hpp"
+#include "tasp/common/isolated_call.hpp"
 
 namespace tasp::scene {
 
@@ -68,32 +70,12 @@ std::string sniff(Format format, const std::string& text) {
   return "unsupported mesh format (expected .stl, .dae or .obj)";
 }
 
-}  // namespace
-
-MeshLoadResult loadMesh(const std::string& path, const MeshLimits& limits) {
-  auto fail = [&](const std::string& why) {
-    return MeshLoadResult{nullptr, "mesh '" + path + "': " + why};
-  };
-  const Format format = formatOf(path);
-  if (format == Format::Unsupported)
-    return fail("unsupported mesh format (expected .stl, .dae or .obj)");
-  std::error_code ec;
-  FileText file = readRegularFile(path, limits.maxFileBytes);
-  if (!file.text) {
-    if (file.error == "does not exist") return fail("file not found");
-    if (file.tooLarge)
-      return fail("file is " + std::to_string(file.size) + " bytes, over the limit of " +
-                  std::to_string(limits.maxFileBytes));
-    return fail("file " + file.error);
-  }
-  const std::string& text = *file.text;
-  if (text.empty()) return fail("file is empty");
-  if (std::string why = sniff(format, text); !why.empty()) return fail(why);
-  const std::string over = format == Format::Stl       ? detail::precheckStl(text, limits)
-                           : format == Format::Collada ? detail::precheckCollada(text, limits)
-                                                       : detail::precheckObj(text, limits);
-  if (!over.empty()) return fail(over);
-
+// Runs in the isolated child (see loadMesh): assimp's import of the checked
+// text, then the conversion to one triangle soup with every index checked.
+// Returns the mesh, or the reason (without the "mesh 'path': " prefix) in
+// `error`.
+MeshLoadResult importChecked(Format format, const std::string& text, const MeshLimits& limits) {
+  auto fail = [](const std::string& why) { return MeshLoadResult{nullptr, why}; };
   // The importer for the format is called directly, so no other assimp
   // importer can ever see the file (assimp's ReadFile would try every
   // importer by content when the expected one declines a file). The
@@ -117,7 +99,6 @@ MeshLoadResult loadMesh(const std::string& path, const MeshLimits& limits) {
   if (!scene) return fail("cannot import: " + tasp::printable(reader->GetErrorText(), 200));
 
   auto mesh = std::make_shared<TriangleMesh>();
-  mesh->sourcePath = std::filesystem::absolute(path, ec).lexically_normal().string();
   std::size_t triangles = 0;
   // Every mesh a node names, with the node's accumulated transform.
   struct Pending {
@@ -171,6 +152,89 @@ MeshLoadResult loadMesh(const std::string& path, const MeshLimits& limits) {
   }
   if (mesh->triangles.empty()) return fail("mesh has no triangles");
   return {std::move(mesh), {}};
+}
+
+// The child's answer on the pipe: 'M', the vertex and triangle counts, the
+// raw arrays; or 'E' and the reason.
+std::string encode(const MeshLoadResult& r) {
+  if (!r.mesh) return "E" + r.error;
+  const TriangleMesh& m = *r.mesh;
+  const std::uint64_t counts[2] = {m.vertices.size(), m.triangles.size()};
+  std::string out = "M";
+  out.append(reinterpret_cast<const char*>(counts), sizeof counts);
+  out.append(reinterpret_cast<const char*>(m.vertices.data()), m.vertices.size() * sizeof(Vec3));
+  out.append(reinterpret_cast<const char*>(m.triangles.data()),
+             m.triangles.size() * sizeof(m.triangles[0]));
+  return out;
+}
+
+MeshLoadResult decode(const std::string& bytes, const MeshLimits& limits) {
+  if (!bytes.empty() && bytes[0] == 'E') return {nullptr, bytes.substr(1)};
+  std::uint64_t counts[2] = {0, 0};
+  if (bytes.size() < 1 + sizeof counts || bytes[0] != 'M')
+    return {nullptr, "the importer's answer is malformed"};
+  std::memcpy(counts, bytes.data() + 1, sizeof counts);
+  using Triangle = std::array<std::uint32_t, 3>;
+  if (counts[0] > 3 * limits.maxTriangles || counts[1] > limits.maxTriangles ||
+      bytes.size() != 1 + sizeof counts + counts[0] * sizeof(Vec3) + counts[1] * sizeof(Triangle))
+    return {nullptr, "the importer's answer is malformed"};
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->vertices.resize(counts[0]);
+  mesh->triangles.resize(counts[1]);
+  const char* at = bytes.data() + 1 + sizeof counts;
+  std::memcpy(mesh->vertices.data(), at, counts[0] * sizeof(Vec3));
+  std::memcpy(mesh->triangles.data(), at + counts[0] * sizeof(Vec3), counts[1] * sizeof(Triangle));
+  for (const Triangle& t : mesh->triangles)
+    for (std::uint32_t i : t)
+      if (i >= counts[0]) return {nullptr, "the importer's answer is malformed"};
+  return {std::move(mesh), {}};
+}
+
+}  // namespace
+
+MeshLoadResult loadMesh(const std::string& path, const MeshLimits& limits) {
+  auto fail = [&](const std::string& why) {
+    return MeshLoadResult{nullptr, "mesh '" + path + "': " + why};
+  };
+  const Format format = formatOf(path);
+  if (format == Format::Unsupported)
+    return fail("unsupported mesh format (expected .stl, .dae or .obj)");
+  std::error_code ec;
+  FileText file = readRegularFile(path, limits.maxFileBytes);
+  if (!file.text) {
+    if (file.error == "does not exist") return fail("file not found");
+    if (file.tooLarge)
+      return fail("file is " + std::to_string(file.size) + " bytes, over the limit of " +
+                  std::to_string(limits.maxFileBytes));
+    return fail("file " + file.error);
+  }
+  const std::string& text = *file.text;
+  if (text.empty()) return fail("file is empty");
+  if (std::string why = sniff(format, text); !why.empty()) return fail(why);
+  const std::string over = format == Format::Stl       ? detail::precheckStl(text, limits)
+                           : format == Format::Collada ? detail::precheckCollada(text, limits)
+                                                       : detail::precheckObj(text, limits);
+  if (!over.empty()) return fail(over);
+
+  // Assimp runs in a forked copy of this process, bounded in time and
+  // memory (tasp/common/isolated_call.hpp): Debian's assimp 5.2 crashes on
+  // some malformed files (a COLLADA attribute name cut short) and allocates
+  // gigabytes for others, which no pre-check foresees; the copy ends, the
+  // caller gets the reason.
+  IsolationLimits isolation;
+  isolation.seconds = limits.importSeconds;
+  isolation.memoryBytes = limits.importMemoryBytes;
+  isolation.maxResultBytes =
+      64 + 3 * limits.maxTriangles * sizeof(Vec3) + limits.maxTriangles * 3 * sizeof(std::uint32_t);
+  const IsolatedResult imported =
+      runIsolated([&] { return encode(importChecked(format, text, limits)); }, isolation);
+  if (imported.status != IsolatedResult::Status::Ok)
+    return fail("assimp's importer " + imported.error);
+  MeshLoadResult result = decode(imported.bytes, limits);
+  if (!result.mesh) return fail(result.error);
+  std::const_pointer_cast<TriangleMesh>(result.mesh)->sourcePath =
+      std::filesystem::absolute(path, ec).lexically_normal().string();
+  return result;
 }
 
 namespace {

@@ -18,7 +18,14 @@
 // recurse on one until the stack overflows). Assimp reads the file from that
 // memory copy and can open no other file (an OBJ's `mtllib` is ignored:
 // collision needs no materials). After import, vertices must be finite and
-// within kMaxMagnitude. A MeshCache also bounds the triangles of all the
+// within kMaxMagnitude.
+//
+// What the pre-checks cannot foresee is contained: assimp imports in a
+// forked copy of the process, bounded by MeshLimits::importSeconds and
+// importMemoryBytes, and hands the triangles back through a pipe. An
+// importer that crashes (Debian's assimp 5.2 does, on some malformed
+// COLLADA), runs out of memory or time ends that copy only, and the load
+// fails with the reason. A MeshCache also bounds the triangles of all the
 // meshes it holds together (maxCachedTriangles) and reads a file reached
 // through two paths (a symlink, a hard link) once.
 
@@ -38,6 +45,10 @@ struct MeshLimits {
   std::size_t maxNodes = 100'000;
   std::size_t maxDepth = 200;
   std::size_t maxCachedTriangles = 16'000'000;  // MeshCache: all meshes together
+  // The import itself runs in a forked copy of the process with these
+  // bounds (tasp/common/isolated_call.hpp).
+  double importSeconds = 60;
+  std::size_t importMemoryBytes = std::size_t{4} << 30;  // 4 GiB
 };
 
 struct MeshLoadResult {
