@@ -171,16 +171,23 @@ TEST(BatchRun, MemoryLimitIsRecordedAsMemory) {
   if (TASP_SANITIZED)
     GTEST_SKIP() << "address-space limits and ASan's shadow memory exclude "
                     "each other";
+  // Blind A* on a large IPC depot task: its open list outgrows 100 MiB long
+  // before the search could end (a second at most on this machine).
   const fs::path d = freshDir("memory");
-  write(d / "b.yaml", "projects: [" + (kProjects / "panda-sussman").string() +
-                          "]\nseeds: 1\nmemory_limit: 50\noutput: out\n");
+  const fs::path depot = kData / "ipc" / "depot";
+  write(d / "b.yaml", "projects:\n  - {domain: " + (depot / "domain.pddl").string() +
+                          ", problem: " + (depot / "p10-instance-22.pddl").string() +
+                          "}\nseeds: 1\nsettings: {task_planner: astar-blind}\n"
+                          "memory_limit: 100\ntime_limit: 120\noutput: out\n");
   const auto r = tasp({"batch", "run", (d / "b.yaml").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto rs = results(d / "out");
   ASSERT_EQ(rs.size(), 1u);
   EXPECT_EQ(rs[0]["status"], "memory") << rs[0].dump();
   EXPECT_EQ(rs[0]["exit_code"], 21);
-  EXPECT_NE(rs[0]["message"].get<std::string>().find("out of memory"), std::string::npos);
+  EXPECT_NE(rs[0]["message"].get<std::string>().find("status=memory limit"), std::string::npos)
+      << rs[0]["message"];
+  EXPECT_LE(rs[0]["peak_memory_kb"].get<long>(), 100L * 1024) << "within its address space";
 }
 
 TEST(BatchRun, ResumeAfterSigintFinishesWithoutRepeatingRuns) {
