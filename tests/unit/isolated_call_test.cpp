@@ -165,3 +165,79 @@ TEST(IsolatedCall, CallsFromSeveralThreadsGetTheirOwnResults) {
 }
 
 }  // namespace
+
+namespace {
+
+using tasp::IsolatedWorker;
+
+IsolatedWorker::Handler testHandler() {
+  return [](const std::string& request) -> std::string {
+    if (request == "crash") std::raise(SIGSEGV);
+    if (request == "loop")
+      for (;;) ::pause();
+    if (request == "throw") throw std::runtime_error("no such mesh");
+    // The copy's own state survives from call to call: it is one process.
+    static int calls = 0;
+    return std::string(request.rbegin(), request.rend()) + "#" + std::to_string(++calls);
+  };
+}
+
+TEST(IsolatedWorker, OneCopyAnswersManyCalls) {
+  IsolatedWorker w(testHandler(), {});
+  for (int i = 1; i <= 3; ++i) {
+    const auto r = w.call("abc", 10);
+    ASSERT_EQ(r.status, Status::Ok) << r.error;
+    EXPECT_EQ(r.bytes, "cba#" + std::to_string(i));
+  }
+  EXPECT_EQ(w.forks(), 1);
+  // A request bigger than a socket's buffer, both ways.
+  const std::string big(2 << 20, 'x');
+  const auto r = w.call(big, 10);
+  ASSERT_EQ(r.status, Status::Ok) << r.error;
+  EXPECT_EQ(r.bytes, big + "#4");
+}
+
+TEST(IsolatedWorker, AnExceptionLeavesTheCopyServing) {
+  IsolatedWorker w(testHandler(), {});
+  const auto e = w.call("throw", 10);
+  EXPECT_EQ(e.status, Status::Failed);
+  EXPECT_EQ(e.error, "no such mesh");
+  EXPECT_EQ(w.call("ab", 10).bytes, "ba#1");
+  EXPECT_EQ(w.forks(), 1);
+}
+
+TEST(IsolatedWorker, ACrashOrATimeOutEndsTheCopyAndTheNextCallGetsAFreshOne) {
+  IsolatedWorker w(testHandler(), {});
+  EXPECT_EQ(w.call("ab", 10).bytes, "ba#1");
+  const auto c = w.call("crash", 10);
+  EXPECT_EQ(c.status, Status::Crashed);
+  EXPECT_NE(c.error.find("SIGSEGV"), std::string::npos) << c.error;
+  // A fresh copy: forked from this process again, its count starts over.
+  EXPECT_EQ(w.call("ab", 10).bytes, "ba#1");
+  EXPECT_EQ(w.forks(), 2);
+  const auto t = w.call("loop", 0.3);
+  EXPECT_EQ(t.status, Status::TimedOut);
+  EXPECT_EQ(w.call("ab", 10).bytes, "ba#1");
+  EXPECT_EQ(w.forks(), 3);
+}
+
+TEST(IsolatedWorker, CallsFromSeveralThreadsAreServedInTurn) {
+  IsolatedWorker w(testHandler(), {});
+  std::vector<std::thread> threads;
+  std::vector<int> ok(4, 0);
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int k = 0; k < 5; ++k) {
+        const std::string q = std::to_string(t) + "-" + std::to_string(k);
+        const auto r = w.call(q, 10);
+        if (r.status == Status::Ok &&
+            r.bytes.rfind(std::string(q.rbegin(), q.rend()) + "#", 0) == 0)
+          ++ok[t];
+      }
+    });
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < 4; ++t) EXPECT_EQ(ok[t], 5);
+  EXPECT_EQ(w.forks(), 1);
+}
+
+}  // namespace

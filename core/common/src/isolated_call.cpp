@@ -11,6 +11,7 @@
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,6 +21,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <memory>
+#include <mutex>
 #include <new>
 #include <string>
 
@@ -52,14 +55,12 @@ bool writeAll(int fd, const char* data, std::size_t size) {
   return true;
 }
 
-[[noreturn]] void sendAndExit(int fd, char kind, const std::string& payload) {
+bool sendReply(int fd, char kind, const std::string& payload) {
   char header[9];
   header[0] = kind;
   const std::uint64_t length = payload.size();
   std::memcpy(header + 1, &length, sizeof length);
-  const bool ok =
-      writeAll(fd, header, sizeof header) && writeAll(fd, payload.data(), payload.size());
-  ::_exit(ok ? 0 : 3);
+  return writeAll(fd, header, sizeof header) && writeAll(fd, payload.data(), payload.size());
 }
 
 // What the memory bound counts, now: the whole address space (VmSize,
@@ -81,15 +82,14 @@ std::size_t boundedBytesNow() {
   return found ? static_cast<std::size_t>(kb) * 1024 : 0;
 }
 
-[[noreturn]] void runChild(int fd, const std::function<std::string()>& work,
-                           const IsolationLimits& limits, std::size_t mapped) {
-  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+// The copy's set-up: only `keep` and 0-2 open, crash signals at their
+// default action, no core file, the memory bound.
+void prepareChild(int keep, std::size_t memoryBytes, std::size_t mapped) {
   // Descriptors of the parent's (pipes whose end-of-file someone waits for,
-  // files being written) are not the work's business: only 0-2 and the
-  // result pipe stay open.
-  if (fd > 3) ::syscall(SYS_close_range, 3U, static_cast<unsigned>(fd) - 1, 0U);
-  ::syscall(SYS_close_range, static_cast<unsigned>(fd) + 1, ~0U, 0U);
-  for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGTRAP, SIGSYS}) {
+  // files being written) are not the work's business.
+  if (keep > 3) ::syscall(SYS_close_range, 3U, static_cast<unsigned>(keep) - 1, 0U);
+  ::syscall(SYS_close_range, static_cast<unsigned>(keep) + 1, ~0U, 0U);
+  for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGTRAP, SIGSYS, SIGPIPE}) {
     struct sigaction action {};
     action.sa_handler = SIG_DFL;
     ::sigaction(sig, &action, nullptr);
@@ -99,28 +99,48 @@ std::size_t boundedBytesNow() {
   ::sigprocmask(SIG_SETMASK, &none, nullptr);
   rlimit core{0, 0};
   ::setrlimit(RLIMIT_CORE, &core);
-  if (limits.memoryBytes > 0 && mapped > 0) {
+  if (memoryBytes > 0 && mapped > 0) {
     const int resource = kAddressSanitizer ? RLIMIT_DATA : RLIMIT_AS;
     rlimit bound{};
     if (::getrlimit(resource, &bound) == 0) {
-      const rlim_t want = static_cast<rlim_t>(mapped + limits.memoryBytes);
+      const rlim_t want = static_cast<rlim_t>(mapped + memoryBytes);
       if (bound.rlim_cur == RLIM_INFINITY || want < bound.rlim_cur) {
         bound.rlim_cur = want;
         ::setrlimit(resource, &bound);
       }
     }
   }
+}
+
+// Runs the work and writes its reply; returns the reply's kind.
+template <typename Work>
+char runAndReply(int fd, const Work& work, std::size_t maxResultBytes) {
+  char kind = 'R';
+  std::string payload;
   try {
-    std::string result = work();
-    if (result.size() > limits.maxResultBytes) sendAndExit(fd, 'L', std::to_string(result.size()));
-    sendAndExit(fd, 'R', result);
+    payload = work();
+    if (payload.size() > maxResultBytes) {
+      kind = 'L';
+      payload = std::to_string(payload.size());
+    }
   } catch (const std::bad_alloc&) {
-    sendAndExit(fd, 'M', "");
+    kind = 'M';
+    payload.clear();
   } catch (const std::exception& e) {
-    sendAndExit(fd, 'E', e.what());
+    kind = 'E';
+    payload = e.what();
   } catch (...) {
-    sendAndExit(fd, 'E', "an exception that is not a std::exception");
+    kind = 'E';
+    payload = "an exception that is not a std::exception";
   }
+  return sendReply(fd, kind, payload) ? kind : '!';
+}
+
+[[noreturn]] void runChild(int fd, const std::function<std::string()>& work,
+                           const IsolationLimits& limits, std::size_t mapped) {
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  prepareChild(fd, limits.memoryBytes, mapped);
+  ::_exit(runAndReply(fd, work, limits.maxResultBytes) == '!' ? 3 : 0);
 }
 
 std::string signalName(int sig) {
@@ -128,11 +148,153 @@ std::string signalName(int sig) {
   return "signal " + std::to_string(sig) + (abbrev ? std::string(" (SIG") + abbrev + ")" : "");
 }
 
+// What came back from a copy: a complete reply, or why there is none.
+struct Reply {
+  bool complete = false, timedOut = false, childGone = false;
+  int status = 0;  // the copy's wait status, when childGone
+  char kind = 0;
+  std::string payload;
+};
+
+using Clock = std::chrono::steady_clock;
+
+Clock::time_point deadlineAfter(double seconds) {
+  return seconds > 0 ? Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(seconds))
+                     : Clock::time_point::max();
+}
+
+// Reads one reply from `fd`: the header, then the payload straight into its
+// final string. Between reads (in slices of 100 ms) it checks that `pid`
+// is alive; a copy that is gone and left nothing more to read ends it.
+Reply readReply(int fd, pid_t pid, Clock::time_point deadline, std::size_t maxResultBytes) {
+  Reply r;
+  char header[9];
+  std::size_t headerGot = 0, payloadGot = 0;
+  std::uint64_t expected = 0;
+  while (!r.complete) {
+    if (Clock::now() >= deadline) {
+      r.timedOut = true;
+      break;
+    }
+    pollfd p{fd, POLLIN, 0};
+    const int ready = ::poll(&p, 1, 100);
+    if (ready < 0 && errno != EINTR) break;
+    if (ready > 0) {
+      const bool inHeader = headerGot < sizeof header;
+      char* into = inHeader ? header + headerGot : r.payload.data() + payloadGot;
+      const std::size_t room = inHeader ? sizeof header - headerGot : expected - payloadGot;
+      const ssize_t n = ::read(fd, into, room);
+      if (n < 0 && errno != EINTR && errno != EAGAIN) break;
+      if (n > 0) (inHeader ? headerGot : payloadGot) += static_cast<std::size_t>(n);
+      if (inHeader && headerGot == sizeof header) {
+        std::memcpy(&expected, header + 1, sizeof expected);
+        if (expected > maxResultBytes + 64) break;  // a lying header
+        r.payload.resize(expected);
+      }
+      if (headerGot == sizeof header && payloadGot == expected) {
+        r.complete = true;
+        r.kind = header[0];
+        break;
+      }
+      if (n > 0) continue;
+    }
+    // Nothing to read (or end of file): is the copy still there?
+    if (!r.childGone) {
+      const pid_t w = ::waitpid(pid, &r.status, WNOHANG);
+      if (w == pid || (w < 0 && errno == ECHILD)) r.childGone = true;
+    } else {
+      break;  // gone, and nothing is left to read
+    }
+  }
+  return r;
+}
+
+// Kills the copy unless it is known gone, and reaps it.
+void endCopy(pid_t pid, Reply& r) {
+  if (r.childGone) return;
+  ::kill(pid, SIGKILL);
+  while (::waitpid(pid, &r.status, 0) < 0 && errno == EINTR) {
+  }
+  r.childGone = true;
+}
+
+IsolatedResult describe(Reply& r, const IsolationLimits& limits, double seconds) {
+  using Status = IsolatedResult::Status;
+  IsolatedResult result;
+  if (r.complete) {
+    switch (r.kind) {
+      case 'R':
+        result.status = Status::Ok;
+        result.bytes = std::move(r.payload);
+        return result;
+      case 'E':
+        result.status = Status::Failed;
+        result.error = std::move(r.payload);
+        return result;
+      case 'M':
+        result.status = Status::OutOfMemory;
+        result.error =
+            "ran out of memory (bound: " + std::to_string(limits.memoryBytes >> 20) + " MiB)";
+        return result;
+      case 'L':
+        result.status = Status::TooLarge;
+        result.error = "its result of " + r.payload + " bytes is over the limit of " +
+                       std::to_string(limits.maxResultBytes);
+        return result;
+      default: break;
+    }
+  }
+  if (r.timedOut) {
+    result.status = Status::TimedOut;
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", seconds);
+    result.error = std::string("did not finish within ") + text + " s and was stopped";
+    return result;
+  }
+  result.status = Status::Crashed;
+  if (!r.childGone)
+    result.error = "ended without a result";
+  else if (WIFSIGNALED(r.status))
+    result.error = "crashed (" + signalName(WTERMSIG(r.status)) + ")";
+  else if (WIFEXITED(r.status))
+    result.error = "ended (exit " + std::to_string(WEXITSTATUS(r.status)) + ") without a result";
+  else
+    result.error = "ended without a result";
+  return result;
+}
+
+bool sendAllNoSignal(int fd, const char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::send(fd, data, size, MSG_NOSIGNAL);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+bool readAll(int fd, char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::read(fd, data, size);
+    if (n == 0) return false;
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
 }  // namespace
 
 IsolatedResult runIsolated(const std::function<std::string()>& work,
                            const IsolationLimits& limits) {
-  using Status = IsolatedResult::Status;
   IsolatedResult result;
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) {
@@ -155,98 +317,135 @@ IsolatedResult runIsolated(const std::function<std::string()>& work,
     runChild(fds[1], work, limits, mapped);
   }
   ::close(fds[1]);
-
-  using Clock = std::chrono::steady_clock;
-  const bool timed = limits.seconds > 0;
-  const auto deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(timed ? limits.seconds : 0));
-  // The header, then the payload read straight into its final string.
-  char header[9];
-  std::size_t headerGot = 0, payloadGot = 0;
-  std::string payload;
-  std::uint64_t expected = 0;
-  bool complete = false, timedOut = false, childGone = false;
-  int status = 0;
-  while (!complete) {
-    if (timed && Clock::now() >= deadline) {
-      timedOut = true;
-      break;
-    }
-    pollfd p{fds[0], POLLIN, 0};
-    const int ready = ::poll(&p, 1, 100);
-    if (ready < 0 && errno != EINTR) break;
-    if (ready > 0) {
-      const bool inHeader = headerGot < sizeof header;
-      char* into = inHeader ? header + headerGot : payload.data() + payloadGot;
-      const std::size_t room = inHeader ? sizeof header - headerGot : expected - payloadGot;
-      const ssize_t n = ::read(fds[0], into, room);
-      if (n < 0 && errno != EINTR && errno != EAGAIN) break;
-      if (n > 0) (inHeader ? headerGot : payloadGot) += static_cast<std::size_t>(n);
-      if (inHeader && headerGot == sizeof header) {
-        std::memcpy(&expected, header + 1, sizeof expected);
-        if (expected > limits.maxResultBytes + 64) break;  // a lying header
-        payload.resize(expected);
-      }
-      if (headerGot == sizeof header && payloadGot == expected) {
-        complete = true;
-        break;
-      }
-      if (n > 0) continue;
-    }
-    // Nothing to read (or end of file): is the child still there?
-    if (!childGone) {
-      const pid_t w = ::waitpid(pid, &status, WNOHANG);
-      if (w == pid || (w < 0 && errno == ECHILD)) childGone = true;
-    } else {
-      break;  // gone, and the pipe is drained (nothing to read, or EOF)
-    }
-  }
+  Reply r = readReply(fds[0], pid, deadlineAfter(limits.seconds), limits.maxResultBytes);
   ::close(fds[0]);
-  if (!childGone) {
-    if (!complete) ::kill(pid, SIGKILL);
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  endCopy(pid, r);
+  return describe(r, limits, limits.seconds);
+}
+
+// ------------------------------------------------------------ the worker
+
+struct IsolatedWorker::State {
+  Handler handler;
+  IsolationLimits limits;
+  std::mutex mutex;
+  pid_t pid = -1;
+  int socket = -1;  // ours; the copy holds the other end
+  int forks = 0;
+
+  void stop() {
+    if (pid < 0) return;
+    ::close(socket);
+    socket = -1;
+    ::kill(pid, SIGKILL);
+    while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+    }
+    pid = -1;
+  }
+
+  // The copy: read a request (length, bytes), answer it, until end of file
+  // (this process is gone or the worker stopped). Out of memory ends it
+  // after the answer: its heap may be spent.
+  [[noreturn]] void serve(int fd) {
+    for (;;) {
+      std::uint64_t length = 0;
+      if (!readAll(fd, reinterpret_cast<char*>(&length), sizeof length)) ::_exit(0);
+      std::string request;
+      try {
+        request.resize(length);
+      } catch (...) {
+        ::_exit(4);
+      }
+      if (!readAll(fd, request.data(), request.size())) ::_exit(0);
+      const char kind = runAndReply(
+          fd, [&] { return handler(request); }, limits.maxResultBytes);
+      if (kind == 'M' || kind == '!') ::_exit(kind == 'M' ? 0 : 3);
     }
   }
 
-  if (complete) {
-    switch (header[0]) {
-      case 'R':
-        result.status = Status::Ok;
-        result.bytes = std::move(payload);
-        return result;
-      case 'E':
-        result.status = Status::Failed;
-        result.error = std::move(payload);
-        return result;
-      case 'M':
-        result.status = Status::OutOfMemory;
-        result.error =
-            "ran out of memory (bound: " + std::to_string(limits.memoryBytes >> 20) + " MiB)";
-        return result;
-      case 'L':
-        result.status = Status::TooLarge;
-        result.error = "its result of " + payload + " bytes is over the limit of " +
-                       std::to_string(limits.maxResultBytes);
-        return result;
-      default: break;
+  bool start(std::string& error) {
+    int fds[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0) {
+      error = std::string("cannot create a socket pair: ") + std::strerror(errno);
+      return false;
     }
+    const std::size_t mapped = boundedBytesNow();
+    std::fflush(nullptr);
+    const pid_t child = ::fork();
+    if (child < 0) {
+      error = std::string("cannot fork: ") + std::strerror(errno);
+      ::close(fds[0]);
+      ::close(fds[1]);
+      return false;
+    }
+    if (child == 0) {
+      ::close(fds[0]);
+      // No PR_SET_PDEATHSIG: it fires when the forking *thread* ends, and
+      // the first call may come from a short-lived worker thread. The copy
+      // ends on end of file instead: when this process is gone, so is its
+      // end of the socket.
+      prepareChild(fds[1], limits.memoryBytes, mapped);
+      serve(fds[1]);
+    }
+    ::close(fds[1]);
+    pid = child;
+    socket = fds[0];
+    ++forks;
+    return true;
   }
-  if (timedOut) {
-    result.status = Status::TimedOut;
-    char seconds[32];
-    std::snprintf(seconds, sizeof seconds, "%g", limits.seconds);
-    result.error = std::string("did not finish within ") + seconds + " s and was stopped";
-    return result;
+};
+
+IsolatedWorker::IsolatedWorker(Handler handler, IsolationLimits limits)
+    : s_(std::make_unique<State>()) {
+  s_->handler = std::move(handler);
+  s_->limits = limits;
+}
+
+IsolatedWorker::~IsolatedWorker() {
+  std::lock_guard lock(s_->mutex);
+  s_->stop();
+}
+
+int IsolatedWorker::forks() const {
+  std::lock_guard lock(s_->mutex);
+  return s_->forks;
+}
+
+IsolatedResult IsolatedWorker::call(const std::string& request, double seconds) {
+  std::lock_guard lock(s_->mutex);
+  State& st = *s_;
+  IsolatedResult failed;
+  // A copy that died between calls (killed from outside) is replaced once;
+  // one that dies during this call is this call's failure.
+  for (int round = 0; round < 2; ++round) {
+    if (st.pid < 0 && !st.start(failed.error)) return failed;
+    const std::uint64_t length = request.size();
+    const bool sent =
+        sendAllNoSignal(st.socket, reinterpret_cast<const char*>(&length), sizeof length) &&
+        sendAllNoSignal(st.socket, request.data(), request.size());
+    if (!sent) {
+      st.stop();
+      continue;
+    }
+    Reply r = readReply(st.socket, st.pid, deadlineAfter(seconds), st.limits.maxResultBytes);
+    if (!r.complete || r.kind == 'M') {
+      // Timed out, crashed or out of memory: this copy is done.
+      if (r.childGone) {
+        ::close(st.socket);
+        st.socket = -1;
+        st.pid = -1;
+      } else {
+        const pid_t pid = st.pid;
+        ::close(st.socket);
+        st.socket = -1;
+        st.pid = -1;
+        endCopy(pid, r);
+      }
+    }
+    return describe(r, st.limits, seconds);
   }
-  result.status = Status::Crashed;
-  if (WIFSIGNALED(status))
-    result.error = "crashed (" + signalName(WTERMSIG(status)) + ")";
-  else if (WIFEXITED(status))
-    result.error = "ended (exit " + std::to_string(WEXITSTATUS(status)) + ") without a result";
-  else
-    result.error = "ended without a result";
-  return result;
+  failed.error = "the worker copy could not be reached";
+  return failed;
 }
 
 }  // namespace tasp

@@ -18,6 +18,9 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <system_error>
 
 #include "mesh_precheck.hpp"
@@ -190,6 +193,33 @@ MeshLoadResult decode(const std::string& bytes, const MeshLimits& limits) {
   return {std::move(mesh), {}};
 }
 
+// The copy that imports, one per memory bound (in practice one): it keeps
+// its heap warm from one mesh to the next. Requests are the format, the
+// triangle limit and the checked text.
+IsolatedWorker& importWorker(std::size_t memoryBytes) {
+  static std::mutex mutex;
+  static std::map<std::size_t, std::unique_ptr<IsolatedWorker>> workers;
+  std::lock_guard lock(mutex);
+  auto& w = workers[memoryBytes];
+  if (!w) {
+    IsolationLimits limits;
+    limits.memoryBytes = memoryBytes;
+    limits.maxResultBytes = std::size_t{1} << 30;
+    w = std::make_unique<IsolatedWorker>(
+        [](const std::string& request) {
+          MeshLimits inChild;
+          std::uint64_t maxTriangles = 0;
+          if (request.size() < 1 + sizeof maxTriangles) return std::string("Ebad request");
+          std::memcpy(&maxTriangles, request.data() + 1, sizeof maxTriangles);
+          inChild.maxTriangles = maxTriangles;
+          const auto format = static_cast<Format>(request[0]);
+          return encode(importChecked(format, request.substr(1 + sizeof maxTriangles), inChild));
+        },
+        limits);
+  }
+  return *w;
+}
+
 }  // namespace
 
 MeshLoadResult loadMesh(const std::string& path, const MeshLimits& limits) {
@@ -218,16 +248,15 @@ MeshLoadResult loadMesh(const std::string& path, const MeshLimits& limits) {
 
   // Assimp runs in a forked copy of this process, bounded in time and
   // memory (tasp/common/isolated_call.hpp): Debian's assimp 5.2 crashes on
-  // some malformed files (a COLLADA attribute name cut short) and allocates
-  // gigabytes for others, which no pre-check foresees; the copy ends, the
-  // caller gets the reason.
-  IsolationLimits isolation;
-  isolation.seconds = limits.importSeconds;
-  isolation.memoryBytes = limits.importMemoryBytes;
-  isolation.maxResultBytes =
-      64 + 3 * limits.maxTriangles * sizeof(Vec3) + limits.maxTriangles * 3 * sizeof(std::uint32_t);
+  // some malformed files (a COLLADA float_array shorter than its accessor)
+  // and allocates gigabytes for others, which no pre-check foresees; the
+  // copy ends, the caller gets the reason.
+  std::string request(1, static_cast<char>(format));
+  const std::uint64_t maxTriangles = limits.maxTriangles;
+  request.append(reinterpret_cast<const char*>(&maxTriangles), sizeof maxTriangles);
+  request += text;
   const IsolatedResult imported =
-      runIsolated([&] { return encode(importChecked(format, text, limits)); }, isolation);
+      importWorker(limits.importMemoryBytes).call(request, limits.importSeconds);
   if (imported.status != IsolatedResult::Status::Ok)
     return fail("assimp's importer " + imported.error);
   MeshLoadResult result = decode(imported.bytes, limits);

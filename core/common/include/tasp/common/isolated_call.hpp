@@ -31,6 +31,7 @@
 // reported as a time-out, never a hang.
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 
 namespace tasp {
@@ -58,5 +59,34 @@ struct IsolatedResult {
 
 IsolatedResult runIsolated(const std::function<std::string()>& work,
                            const IsolationLimits& limits = {});
+
+// The same containment for many calls of one handler, without a fork per
+// call: one long-lived copy, forked at the first call, answers requests
+// (bytes in, bytes out) one at a time, with the same bounds (memory for
+// its whole life, `seconds` per call). A copy that crashes, runs out of
+// time or memory is ended and reported like runIsolated; the next call
+// forks a fresh one. Why: a fork per call starts every call on a cold heap
+// (each page a fault: on this VM a robot's 20 meshes cost 3x the import),
+// while the copy keeps its heap warm. The handler is fixed at
+// construction, since the copy has only the memory it was forked with.
+// Thread-safe; calls are serialised. The copy ends with this object, or
+// when this process is gone (end of file on its socket).
+class IsolatedWorker {
+ public:
+  using Handler = std::function<std::string(const std::string&)>;
+  IsolatedWorker(Handler handler, IsolationLimits limits);
+  ~IsolatedWorker();
+  IsolatedWorker(const IsolatedWorker&) = delete;
+  IsolatedWorker& operator=(const IsolatedWorker&) = delete;
+
+  IsolatedResult call(const std::string& request, double seconds);
+  // How many copies were forked so far (tests: a copy is reused, and
+  // replaced after a crash).
+  [[nodiscard]] int forks() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
 
 }  // namespace tasp
