@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -22,6 +24,8 @@
 #include "tasp/project/project.hpp"
 #include "tasp/scene/mesh.hpp"
 #include "tasp/skills/attempt.hpp"
+#include "tasp/skills/refinement.hpp"
+#include "tasp/skills/skill_class.hpp"
 #include "tasp/tamp/tamp.hpp"
 
 namespace {
@@ -79,6 +83,62 @@ std::vector<std::pair<std::string, std::string>> learned(const tasp::tamp::Refin
 
 bool contains(const std::vector<std::string>& v, const std::string& x) {
   return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+// Item 7: every learned fact's `because` traces to the re-run that proved
+// it. Each "; "-separated part reads "<skill>[ toward <envelope>] fails
+// (sample K: <check>: <message>) and succeeds without 'X'[ and 'Y']": the
+// failed sample K of that step is in the log with that check and message,
+// a re-run of the same sample without exactly those objects succeeded, and
+// a GoTo sampled toward another skill's envelope names it.
+void expectReasonsTraceToTheirReRuns(const tasp::tamp::RefinementLog& log) {
+  for (const auto& l : log.learned) {
+    SCOPED_TRACE(l.fact + " because " + l.because);
+    const std::string obstacle = l.fact.substr(
+        l.fact.find(' ') + 1, l.fact.find(' ', l.fact.find(' ') + 1) - l.fact.find(' ') - 1);
+    bool named = false;
+    std::size_t from = 0;
+    while (from < l.because.size()) {
+      std::size_t end = l.because.find("; ", from);
+      if (end == std::string::npos) end = l.because.size();
+      const std::string part = l.because.substr(from, end - from);
+      from = end + 2;
+      const auto at = part.find("(sample ");
+      const auto without = part.rfind(" and succeeds without ");
+      ASSERT_NE(at, std::string::npos);
+      ASSERT_NE(without, std::string::npos);
+      std::set<std::string> set;
+      for (std::size_t q = part.find('\'', without); q != std::string::npos;) {
+        const auto close = part.find('\'', q + 1);
+        set.insert(part.substr(q + 1, close - q - 1));
+        q = part.find('\'', close + 1);
+      }
+      if (!set.count(obstacle)) continue;
+      named = true;
+      const int sample = std::stoi(part.substr(at + 8)) - 1;
+      const tasp::tamp::LogAttempt* failed = nullptr;
+      const tasp::tamp::LogAttempt* rerun = nullptr;
+      for (const auto& a : log.attempts) {
+        if (a.taskPlan != l.taskPlan || a.step != l.step || a.attempt.sample != sample) continue;
+        if (!a.explanation && !a.attempt.success) failed = &a;
+        if (a.explanation && a.attempt.success &&
+            std::set<std::string>(a.ignored.begin(), a.ignored.end()) == set)
+          rerun = &a;
+      }
+      ASSERT_NE(failed, nullptr) << "no failed sample " << sample + 1 << " at that step";
+      EXPECT_NE(part.find(std::string(tasp::skills::toString(failed->attempt.check)) + ": " +
+                          failed->attempt.message),
+                std::string::npos)
+          << "the quoted sample is not the logged one: " << failed->attempt.message;
+      EXPECT_NE(rerun, nullptr) << "no successful re-run of sample " << sample + 1
+                                << " without exactly the objects named";
+      if (!failed->attempt.envelope.empty()) {
+        EXPECT_NE(part.find(" toward " + failed->attempt.envelope), std::string::npos)
+            << "the envelope the sample was heading for is not named";
+      }
+    }
+    EXPECT_TRUE(named) << "no part of `because` names " << obstacle;
+  }
 }
 
 // A copy of a shipped project in a scratch folder, its scene's model paths
@@ -148,6 +208,7 @@ TEST(Generality, SpotInAGridOfRoomsLearnsOnlyTheDoorsInFrontOfTheBoard) {
         if (fam.doorsBlockingBoard.empty()) {
           EXPECT_TRUE(r.plan->learnedFacts.empty());
         }
+        expectReasonsTraceToTheirReRuns(r.log);
         expectVerified(lp, *r.plan);
       }
     }
@@ -185,9 +246,111 @@ TEST(Generality, TabletopLearnsExactlyTheObstaclesInFront) {
       for (const std::string& o : fam.inFront) {
         EXPECT_TRUE(blamed.count(o)) << o << " stands in front of the target but was not learned";
       }
+      expectReasonsTraceToTheirReRuns(r.log);
       expectVerified(lp, *r.plan);
     }
   }
+}
+
+// --------------------------------------------- budgets are not obstacles
+
+// A black box whose search fails the first time each of its first samples
+// is tried, "colliding" with a door, and succeeds whenever run again: what
+// a motion planner out of time on a loaded machine looks like. Then it
+// holds still and has its nominal effect.
+class FlakyEraseSkill final : public tasp::skills::SkillClass {
+ public:
+  static inline std::mutex mutex;
+  static inline std::set<int> tried;
+  static inline std::string door;
+
+  std::string_view name() const override { return "flaky_erase"; }
+  std::string_view summary() const override {
+    return "fails each sample's first call (a budget), then holds still";
+  }
+  tasp::skills::RefineOutcome refine(tasp::skills::Refinement& r,
+                                     const tasp::scene::SceneState& before) const override {
+    {
+      std::lock_guard lock(mutex);
+      if (r.sample() < 12 && tried.insert(r.sample()).second) {
+        const auto& robots = r.request().world->scene().robots;
+        int doorIndex = -1;
+        for (std::size_t i = 0; i < robots.size(); ++i)
+          if (robots[i].name == door) doorIndex = static_cast<int>(i);
+        tasp::collision::CollisionReport report;
+        report.collision = true;
+        tasp::collision::Contact c;
+        c.first = {tasp::collision::BodyId::Kind::RobotLink, r.robotIndex(), 0};
+        c.second = {tasp::collision::BodyId::Kind::RobotLink, doorIndex, 1};
+        c.firstName = "spot/body";
+        c.secondName = door + "/panel";
+        report.contacts.push_back(c);
+        return r.fail(tasp::skills::Stage::Skill, tasp::skills::Check::NoPath,
+                      "the motion planner ran out of time", report);
+      }
+    }
+    tasp::skills::Segment seg;
+    seg.kind = tasp::skills::SegmentKind::Skill;
+    seg.robot = r.robotIndex();
+    seg.start = before;
+    seg.trajectory.waypoints = {{}, {}};
+    seg.trajectory.times = {0, 1};
+    seg.note = "flaky erase";
+    tasp::scene::SceneState after = before;
+    applyNominalEffects(after, r.robotIndex(), r.spec(), r.request().args);
+    std::vector<tasp::skills::Segment> segments;
+    segments.push_back(std::move(seg));
+    return r.succeed(std::move(segments), std::move(after));
+  }
+  bool runsAtExecution() const override { return false; }
+};
+
+// A sample that fails for its budget, not its geometry, succeeds when run
+// again with everything in place; so its contacts explain nothing, and no
+// fact about the door it touched may be learned (the board hangs on a far
+// wall: no door is in its way). The control re-runs are in the log.
+TEST(Generality, AFailureOfABudgetTeachesNothingAboutWhatItTouched) {
+  static const bool registered =
+      tasp::skills::registerSkillClass(std::make_unique<FlakyEraseSkill>());
+  ASSERT_TRUE(registered || tasp::skills::findSkillClass("flaky_erase"));
+  tasp::testing::SpotRoomsSpec spec;
+  spec.columns = 2;
+  spec.rows = 1;
+  spec.seed = 1;
+  spec.boardBesideDoor = false;
+  const auto fam = tasp::testing::writeSpotRooms(scratch("flaky"), spec, kProjects);
+  ASSERT_TRUE(fam.doorsBlockingBoard.empty());
+  ASSERT_FALSE(fam.doors.empty());
+  {
+    std::ifstream in(fam.project);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string y = ss.str();
+    const std::string erase = "name: Erase\n    action: erase\n    class: black_box";
+    const auto at = y.find(erase);
+    ASSERT_NE(at, std::string::npos);
+    y.replace(at, erase.size(), "name: Erase\n    action: erase\n    class: flaky_erase");
+    std::ofstream(fam.project) << y;
+  }
+  {
+    std::lock_guard lock(FlakyEraseSkill::mutex);
+    FlakyEraseSkill::tried.clear();
+    FlakyEraseSkill::door = fam.entryDoor;
+  }
+  const auto lp = load(fam.project);
+  ASSERT_TRUE(lp.ok());
+  const auto r = planWith(lp, 1);
+  ASSERT_EQ(r.status, tasp::tamp::PlanStatus::Solved) << r.reason;
+  EXPECT_TRUE(r.plan->learnedFacts.empty())
+      << "learned " << r.plan->learnedFacts.front() << " from a budget's failure";
+  int reruns = 0, controls = 0;
+  for (const auto& a : r.log.attempts)
+    if (a.explanation && a.skill == "Erase") {
+      ++reruns;
+      if (a.ignored.empty()) ++controls;
+    }
+  EXPECT_GT(reruns, 0) << "Erase's failures were never explained: the case tests nothing";
+  EXPECT_GT(controls, 0) << "no control re-run with everything in place";
 }
 
 // ------------------------------------------- collision semantics, support

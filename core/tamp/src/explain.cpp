@@ -126,6 +126,25 @@ std::optional<Loop::Learn> Loop::explain(const GroundStep& step, const skills::S
   // happens to succeed in the easier world without the candidate says
   // nothing about the candidate: learning from it gave facts the geometry
   // does not imply.
+  // A failure that ended a search with a budget (a motion planner's time,
+  // the IK's restarts) may be the budget's, not the geometry's: on a loaded
+  // machine the same sample can succeed when merely run again, and then
+  // also succeeds without any candidate, which proves nothing about it.
+  // Such a failure is explained only when a control re-run of the sample,
+  // with everything in place, fails again (logged like the other re-runs,
+  // with nothing ignored). Checks of fixed geometry (a pose in collision)
+  // give the same answer every time and need no control.
+  std::map<int, bool> control;
+  auto failsAgain = [&](const skills::Attempt& a) {
+    if (a.check != skills::Check::NoPath && a.check != skills::Check::NoIk) return true;
+    auto it = control.find(a.sample);
+    if (it == control.end())
+      it =
+          control
+              .emplace(a.sample, !rerun(step, spec, base, before, a.sample, {}, globalStep).success)
+              .first;
+    return it->second;
+  };
   auto samplesFor = [&](const std::string& c) {
     std::vector<const skills::Attempt*> out = named[c];
     if (out.size() > kExplainSamples) out.resize(kExplainSamples);
@@ -140,7 +159,7 @@ std::optional<Loop::Learn> Loop::explain(const GroundStep& step, const skills::S
     for (const skills::Attempt* a : samplesFor(c)) {
       if (stopped() != StopReason::None) return std::nullopt;
       const skills::RefineOutcome o = rerun(step, spec, base, before, a->sample, {c}, globalStep);
-      if (o.success) {
+      if (o.success && failsAgain(*a)) {
         explained({c}, *a);
         break;
       }
@@ -172,7 +191,7 @@ std::optional<Loop::Learn> Loop::explain(const GroundStep& step, const skills::S
     if (samples.size() > 2) samples.resize(2);
     for (const skills::Attempt* a : samples) {
       if (reruns++ >= kPairReruns || stopped() != StopReason::None) break;
-      if (rerun(step, spec, base, before, a->sample, p, globalStep).success) {
+      if (rerun(step, spec, base, before, a->sample, p, globalStep).success && failsAgain(*a)) {
         explained(p, *a);
         return learn;
       }
