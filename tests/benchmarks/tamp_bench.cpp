@@ -3,7 +3,7 @@
 //   build/release/tests/benchmarks/tamp_bench [--seeds N] [--project NAME]
 //       [--scaling-seeds K] [--rooms A..B] [--no-projects] [--no-scaling]
 //       [--keep-family DIR] [--no-sampling] [--sample-hz HZ] [--time-limit S]
-//       [--family-seeds K] [--no-families]
+//       [--family-seeds K] [--no-families] [--task-planners gbfs,eager-gbfs,...]
 //
 // 1. Every shipped project (TASP_PROJECTS/*/project.yaml, found at run time)
 //    planned with seeds 1..N: success rate, total planning time (median, min,
@@ -866,6 +866,7 @@ void familyTable(int members) {
                "usage: %s [--seeds N] [--project NAME] [--scaling-seeds K] [--rooms A..B]\n"
                "          [--no-projects] [--no-scaling] [--keep-family DIR] [--no-sampling]\n"
                "          [--sample-hz HZ] [--time-limit S] [--family-seeds K] [--no-families]\n"
+               "          [--task-planners gbfs,eager-gbfs,...]\n"
                "  --seeds N          seeds 1..N per shipped project (default 20)\n"
                "  --project NAME     only projects/NAME\n"
                "  --scaling-seeds K  seeds 1..K per family member (default 5)\n"
@@ -875,7 +876,9 @@ void familyTable(int members) {
                "  --sample-hz HZ     samples per CPU second (default 1000)\n"
                "  --time-limit S     cap each run at S seconds (default: the project's)\n"
                "  --family-seeds K   members 1..K per generated family (default 5)\n"
-               "  --no-families      do not run the generated families\n",
+               "  --no-families      do not run the generated families\n"
+               "  --task-planners L  also plan every project and family member 1..K with each\n"
+               "                     task planner of the comma-separated list L (seed 1)\n",
                argv0);
   std::exit(code);
 }
@@ -889,9 +892,101 @@ int intArg(const char* argv0, const char* text) {
 
 }  // namespace
 
+// --task-planners: the same projects planned with each task planner (the
+// project's own setting replaced), for choosing the default (issue 13):
+// plan length (actions) and total time per run, seed 1, on the shipped
+// projects and on generated family members 1..K.
+void taskPlannerTable(const std::vector<std::string>& planners, int members) {
+  std::vector<std::pair<std::string, fs::path>> cases;
+  std::error_code ec;
+  std::vector<fs::path> shipped;
+  for (const auto& e : fs::directory_iterator(kProjects, ec))
+    if (fs::exists(e.path() / "project.yaml")) shipped.push_back(e.path() / "project.yaml");
+  std::sort(shipped.begin(), shipped.end());
+  for (const auto& f : shipped) cases.emplace_back(f.parent_path().filename().string(), f);
+  const fs::path root =
+      fs::temp_directory_path() / ("tamp-bench-planners-" + std::to_string(::getpid()));
+  for (int m = 1; m <= members; ++m) {
+    testing::SpotRoomsSpec spot;
+    spot.columns = 2;
+    spot.rows = 2;
+    spot.seed = static_cast<std::uint64_t>(m);
+    const fs::path d = root / ("spot-rooms-2x2-" + std::to_string(m));
+    fs::create_directories(d);
+    cases.emplace_back("spot-rooms 2x2 #" + std::to_string(m),
+                       testing::writeSpotRooms(d, spot, kProjects).project);
+    for (const auto kind : {testing::Obstacles::OneInFront, testing::Obstacles::TwoInARow}) {
+      testing::TabletopSpec table;
+      table.seed = static_cast<std::uint64_t>(m);
+      table.obstacles = kind;
+      const std::string label = kind == testing::Obstacles::OneInFront ? "one" : "two";
+      const fs::path t = root / ("tabletop-" + label + "-" + std::to_string(m));
+      fs::create_directories(t);
+      cases.emplace_back("tabletop " + label + " #" + std::to_string(m),
+                         testing::writeTabletop(t, table, kProjects).project);
+    }
+  }
+  std::printf("\n## Task planners (the project's task_planner replaced), seed 1\n\n");
+  std::printf("Each cell: actions of the refined plan (total seconds); - = not solved.\n\n");
+  std::printf("| %-24s |", "project");
+  for (const auto& p : planners) std::printf(" %-16s |", p.c_str());
+  std::printf("\n|--------------------------|");
+  for (std::size_t i = 0; i < planners.size(); ++i) std::printf("------------------|");
+  std::printf("\n");
+  std::vector<std::vector<double>> lengths(planners.size()), times(planners.size());
+  std::vector<int> solved(planners.size(), 0), shortest(planners.size(), 0);
+  for (const auto& [name, file] : cases) {
+    scene::MeshCache meshes;
+    const project::LoadedProject lp = project::loadProject(file.string(), meshes);
+    if (!lp.ok()) {
+      std::printf("| %-24s | does not load |\n", name.c_str());
+      continue;
+    }
+    std::vector<Run> runs;
+    for (const auto& p : planners) {
+      project::LoadedProject with = lp;
+      with.project->planner.taskPlanner = p;
+      runs.push_back(planOnce(with, 1));
+      std::fprintf(stderr, "%s with %s: %s %.3f s\n", name.c_str(), p.c_str(),
+                   tamp::toString(runs.back().status), runs.back().timings.total);
+    }
+    std::size_t best = SIZE_MAX;
+    for (const Run& r : runs)
+      if (r.status == tamp::PlanStatus::Solved) best = std::min(best, r.length);
+    std::printf("| %-24s |", name.c_str());
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const Run& r = runs[i];
+      if (r.status != tamp::PlanStatus::Solved) {
+        std::printf(" %-16s |", "-");
+        continue;
+      }
+      ++solved[i];
+      if (r.length == best) ++shortest[i];
+      lengths[i].push_back(static_cast<double>(r.length));
+      times[i].push_back(r.timings.total);
+      const std::string cell = std::to_string(r.length) + " (" + num(r.timings.total, "%.2f") + ")";
+      std::printf(" %-16s |", cell.c_str());
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+  std::printf("| %-24s |", "solved / shortest");
+  for (std::size_t i = 0; i < planners.size(); ++i) {
+    const std::string cell = std::to_string(solved[i]) + " / " + std::to_string(shortest[i]);
+    std::printf(" %-16s |", cell.c_str());
+  }
+  std::printf("\n| %-24s |", "median time");
+  for (std::size_t i = 0; i < planners.size(); ++i)
+    std::printf(" %-16s |", num(median(times[i]), "%.2f").c_str());
+  std::printf("\n(%zu projects; shortest = solved with the fewest actions any planner found)\n",
+              cases.size());
+  fs::remove_all(root, ec);
+}
+
 int main(int argc, char** argv) {
   int seeds = 20, scalingSeeds = 5, minRooms = 2, maxRooms = 8, familySeeds = 5;
   bool families = true;
+  std::vector<std::string> taskPlanners;
   double hz = 1000;
   bool projects = true, scaling = true;
   std::string only, keep;
@@ -929,6 +1024,10 @@ int main(int argc, char** argv) {
       familySeeds = intArg(argv[0], value());
     } else if (a == "--no-families") {
       families = false;
+    } else if (a == "--task-planners") {
+      std::stringstream list(value());
+      for (std::string p; std::getline(list, p, ',');)
+        if (!p.empty()) taskPlanners.push_back(p);
     } else if (a == "--no-sampling") {
       hz = 0;
     } else if (a == "--sample-hz") {
@@ -966,6 +1065,7 @@ int main(int argc, char** argv) {
   if (projects) projectTable(seeds, only);
   if (scaling) scalingTable(scalingSeeds, minRooms, maxRooms, keep);
   if (families) familyTable(familySeeds);
+  if (!taskPlanners.empty()) taskPlannerTable(taskPlanners, familySeeds);
   sampler::stop();
   if (getloadavg(load, 3) < 0) load[0] = load[1] = load[2] = std::nan("");
   std::printf(
