@@ -26,6 +26,10 @@
 #include <new>
 #include <string>
 
+// The sanitizers' hook run when they end a process (libFuzzer sets one that
+// writes the current input as a crash file). Weak: absent without them.
+extern "C" void __sanitizer_set_death_callback(void (*callback)()) __attribute__((weak));
+
 namespace tasp {
 
 namespace {
@@ -99,6 +103,10 @@ void prepareChild(int keep, std::size_t memoryBytes, std::size_t mapped) {
   ::sigprocmask(SIG_SETMASK, &none, nullptr);
   rlimit core{0, 0};
   ::setrlimit(RLIMIT_CORE, &core);
+  // A sanitizer that ends the copy (its allocator out of memory under the
+  // bound) must not run the parent's death hook: under libFuzzer that
+  // would record the input as a crash of the fuzzer's own.
+  if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
   if (memoryBytes > 0 && mapped > 0) {
     const int resource = kAddressSanitizer ? RLIMIT_DATA : RLIMIT_AS;
     rlimit bound{};
