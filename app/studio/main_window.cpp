@@ -42,6 +42,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "tasp/common/files.hpp"
 #include "tasp/motion/motion.hpp"
@@ -127,7 +128,7 @@ class SettingCommand : public QUndoCommand {
 
 }  // namespace
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+MainWindow::MainWindow(Mode mode, QWidget* parent) : QMainWindow(parent), mode_(mode) {
   setObjectName("TaspStudio");
   setWindowTitle("TASP Studio");
   resize(1400, 900);
@@ -143,12 +144,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto* autosaveTimer = new QTimer(this);
   autosaveTimer->setInterval(kAutosaveMs);
   connect(autosaveTimer, &QTimer::timeout, this, &MainWindow::autosave);
-  autosaveTimer->start();
-
-  QSettings st;
-  restoreGeometry(st.value("window/geometry").toByteArray());
-  restoreState(st.value("window/state").toByteArray());
-  setDarkTheme(st.value("window/dark", false).toBool());
+  if (mode_ == Mode::Scripted) {
+    trustPrompt_ = false;  // a screenshot runs nothing, asks nothing
+    setDarkTheme(false);
+  } else {
+    autosaveTimer->start();
+    QSettings st;
+    restoreGeometry(st.value("window/geometry").toByteArray());
+    restoreState(st.value("window/state").toByteArray());
+    setDarkTheme(st.value("window/dark", false).toBool());
+  }
   rebuildRecentMenu();
   updateTitle();
 }
@@ -430,6 +435,7 @@ void MainWindow::rebuildRecentMenu() {
 }
 
 void MainWindow::addRecent(const QString& path) {
+  if (mode_ == Mode::Scripted) return;  // the user's list is not a script's
   QSettings st;
   QStringList recent = st.value("recent").toStringList();
   recent.removeAll(path);
@@ -641,7 +647,7 @@ bool MainWindow::openProject(const QString& pathIn) {
   const QString path =
       absolute(QString::fromStdString(project::projectFilePath(pathIn.toStdString())));
   if (!QFileInfo::exists(path)) {
-    QMessageBox::warning(this, tr("Open Project"), tr("%1 does not exist.").arg(path));
+    warn(tr("Open Project"), tr("%1 does not exist.").arg(path));
     return false;
   }
   runner_->cancel();
@@ -773,11 +779,11 @@ bool MainWindow::saveCurrent() {
   if (auto* pe = qobject_cast<widgets::PddlEditor*>(e)) {
     QString error;
     if (!pe->saveFile(path, &error)) {
-      QMessageBox::warning(this, tr("Save"), tr("Cannot write %1: %2").arg(path, error));
+      warn(tr("Save"), tr("Cannot write %1: %2").arg(path, error));
       return false;
     }
   } else if (!writeAll(path, e->text())) {
-    QMessageBox::warning(this, tr("Save"), tr("Cannot write %1").arg(path));
+    warn(tr("Save"), tr("Cannot write %1").arg(path));
     return false;
   } else {
     e->setModified(false);
@@ -825,6 +831,7 @@ bool MainWindow::saveAll() {
 }
 
 bool MainWindow::maybeSave() {
+  if (mode_ == Mode::Scripted) return true;  // a script edits nothing and is asked nothing
   QStringList dirty;
   for (auto& [path, e] : editors_)
     if (e && e->isModified()) dirty << QFileInfo(path).fileName();
@@ -847,18 +854,24 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     return;
   }
   runner_->cancel();
-  QSettings st;
-  st.setValue("window/geometry", saveGeometry());
-  st.setValue("window/state", saveState());
+  if (mode_ == Mode::Interactive) {
+    QSettings st;
+    st.setValue("window/geometry", saveGeometry());
+    st.setValue("window/state", saveState());
+  }
   event->accept();
 }
 
 void MainWindow::autosave() {
+  if (mode_ == Mode::Scripted) return;
   for (auto& [path, e] : editors_)
     if (e && e->isModified()) writeAll(autosavePath(path), e->text());
 }
 
 void MainWindow::offerRecovery() {
+  // A scripted run neither offers nor deletes them: they are the next
+  // interactive session's to offer.
+  if (mode_ == Mode::Scripted) return;
   // Autosaved copies newer than their file and different from it are work a
   // crash would have lost: offer them back (the environment variable lets
   // scripts and tests answer without a dialog).
@@ -901,6 +914,17 @@ void MainWindow::updateTitle() {
                       : QFileInfo(projectPath_).dir().dirName() + "/" +
                             QFileInfo(projectPath_).fileName() + "[*] - TASP Studio"));
 }
+
+void MainWindow::warn(const QString& title, const QString& text) {
+  if (mode_ == Mode::Scripted) {
+    std::fprintf(stderr, "tasp-studio: %s: %s\n", title.toLocal8Bit().constData(),
+                 text.toLocal8Bit().constData());
+    return;
+  }
+  QMessageBox::warning(this, title, text);
+}
+
+QString MainWindow::runStatus() const { return statusRun_->text(); }
 
 void MainWindow::appendLog(const QString& line) {
   log_->appendPlainText(QDateTime::currentDateTime().toString("hh:mm:ss ") + line);

@@ -51,7 +51,12 @@ namespace tasp::studio {
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
-  explicit MainWindow(QWidget* parent = nullptr);
+  // Interactive: the user's window (saved layout and theme restored and
+  // saved, recent files, autosave and its recovery, dialogs). Scripted
+  // (tasp-studio --screenshot/--frames): none of these; errors go to stderr,
+  // so the output depends only on the arguments and nothing waits on a user.
+  enum class Mode { Interactive, Scripted };
+  explicit MainWindow(Mode mode = Mode::Interactive, QWidget* parent = nullptr);
   ~MainWindow() override;
 
   // Opens a project (its file, or a folder holding project.yaml) and the
@@ -144,6 +149,10 @@ class MainWindow : public QMainWindow {
   QMessageBox* offerTrust();
   // Scripted runs (screenshots) show no dialog.
   void setTrustPrompt(bool on) { trustPrompt_ = on; }
+  [[nodiscard]] Mode mode() const { return mode_; }
+  // The status bar's account of the last run ("Solved: 4 actions (run 1,
+  // seed 1, 0.52 s)", or why there is no plan); scripted mode prints it.
+  [[nodiscard]] QString runStatus() const;
 
  Q_SIGNALS:
   void runFinished(bool solved);
@@ -176,10 +185,13 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void offerRecovery();
   void appendLog(const QString& line);
+  // A warning: a message box, or in scripted mode a line on stderr.
+  void warn(const QString& title, const QString& text);
   void buildAuthoring();  // the Scene and Envelope docks
   void resetAuthoring();  // after a project is opened
   void authoringSelect(const QString& part, const QString& skill);
 
+  Mode mode_ = Mode::Interactive;
   QString projectPath_;
   QStringList packagePaths_;
   std::shared_ptr<const project::LoadedProject> loaded_;

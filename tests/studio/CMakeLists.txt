@@ -37,3 +37,13 @@ tasp_gui_test(NAME authoring_test SOURCES authoring_test.cpp LIBS tasp_studio_wi
 
 # Robots from ROS packages: Open of a URDF, New Project from Robot, the ROS projects.
 tasp_gui_test(NAME robot_import_test SOURCES robot_import_test.cpp LIBS tasp_studio_window)
+
+# The scripted mode (tasp-studio PROJECT --screenshot F) as scripts run it:
+# child processes, no dialogs, no dependence on the user's settings.
+tasp_gui_test(NAME scripted_mode_test SOURCES scripted_mode_test.cpp LIBS tasp_studio_window)
+target_compile_definitions(scripted_mode_test PRIVATE TASP_STUDIO="$<TARGET_FILE:tasp-studio>")
+add_dependencies(scripted_mode_test tasp-studio)
+
+# One source of truth for the planner settings: the project file's text.
+tasp_gui_test(NAME planner_settings_test SOURCES planner_settings_test.cpp LIBS tasp_studio_window)
+target_include_directories(planner_settings_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR})
