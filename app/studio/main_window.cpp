@@ -99,31 +99,26 @@ QString severityName(Severity s) {
   return "error";
 }
 
-// One planner setting changed in the form.
+// One planner setting changed in the form. Doing and undoing both write the
+// value into the project file's text (a yaml_edit, one undo step of its
+// editor too), so the text stays the one source of truth whichever undo the
+// user reaches for.
 class SettingCommand : public QUndoCommand {
  public:
-  SettingCommand(project::PlannerSettings& s, std::string key, std::string before,
-                 std::string after, std::function<void()> refresh)
-      : s_(s),
-        key_(std::move(key)),
+  SettingCommand(std::string key, std::string before, std::string after,
+                 std::function<void(const std::string& key, const std::string& value)> apply)
+      : key_(std::move(key)),
         before_(std::move(before)),
         after_(std::move(after)),
-        refresh_(std::move(refresh)) {
+        apply_(std::move(apply)) {
     setText(QString::fromStdString("set " + key_ + " to " + after_));
   }
-  void undo() override {
-    project::setOptionValue(s_, key_, before_);
-    refresh_();
-  }
-  void redo() override {
-    project::setOptionValue(s_, key_, after_);
-    refresh_();
-  }
+  void undo() override { apply_(key_, before_); }
+  void redo() override { apply_(key_, after_); }
 
  private:
-  project::PlannerSettings& s_;
   std::string key_, before_, after_;
-  std::function<void()> refresh_;
+  std::function<void(const std::string&, const std::string&)> apply_;
 };
 
 }  // namespace
@@ -661,7 +656,9 @@ bool MainWindow::openProject(const QString& pathIn) {
   timeline_->setPlan(nullptr);
   inspector_->setPlan(nullptr);
   refinements_->setLog(nullptr);
-  if (loaded_->project) settings_ = loaded_->project->planner;
+  // A project file that does not load has no settings: defaults until its
+  // text loads (reloadEditedDocuments, run), never the previous project's.
+  settings_ = loaded_->project ? loaded_->project->planner : project::PlannerSettings{};
   settingsUndo_->clear();
   refreshSettingsForm();
   // Every file of the project in an editor, even when it has errors.
@@ -1061,8 +1058,30 @@ std::optional<std::string> MainWindow::setSetting(const std::string& key,
                                                   const std::string& value) {
   project::PlannerSettings probe = settings_;
   if (auto err = project::setOptionValue(probe, key, value)) return err;
-  settingsUndo_->push(new SettingCommand(settings_, key, project::optionValue(settings_, key),
-                                         value, [this] { refreshSettingsForm(); }));
+  // The value goes into the project file's text: refused when that text
+  // cannot take it (not YAML, or the planner section written in a way
+  // yaml_edit cannot delimit), so the form never holds a setting the file
+  // does not.
+  QsciScintilla* e = editorFor(projectPath_);
+  if (!e) return "no project file is open";
+  const QByteArray text = e->text().toUtf8();
+  const auto r = project::replaceYamlValue(
+      std::string_view(text.constData(), static_cast<std::size_t>(text.size())),
+      {std::string("planner"), key}, value, true);
+  if (!r.ok()) return "cannot write planner." + key + " into the project file: " + r.error;
+  settingsUndo_->push(new SettingCommand(
+      key, project::optionValue(settings_, key), value,
+      [this](const std::string& k, const std::string& v) {
+        project::setOptionValue(settings_, k, v);
+        applyDocumentEdit(
+            projectPath_,
+            widgets::DocumentEdit{
+                {std::string("planner"), k},
+                v,
+                true,
+                tr("set %1 to %2").arg(QString::fromStdString(k), QString::fromStdString(v))});
+        refreshSettingsForm();
+      }));
   return std::nullopt;
 }
 
@@ -1085,6 +1104,10 @@ bool MainWindow::run() {
     if (auto* d = findChild<QDockWidget*>("dock.problems")) d->raise();
     return false;
   }
+  // F5 plans exactly what the files say: the settings are the saved
+  // project file's, whatever the form showed before.
+  settings_ = fresh->project->planner;
+  refreshSettingsForm();
   if (view_->scene() != fresh->scene) view_->setScene(fresh->scene);
   runAction_->setEnabled(false);
   cancelAction_->setEnabled(true);
@@ -1438,6 +1461,9 @@ void MainWindow::reloadEditedDocuments() {
     auto fresh = std::make_shared<const project::LoadedProject>(project::loadProjectFromString(
         e->text().toStdString(), projectPath_.toStdString(), meshes_, packageResolver()));
     if (fresh->project) {
+      // The Planner form shows what the project file's text says.
+      settings_ = fresh->project->planner;
+      refreshSettingsForm();
       const QString skill = envelopePanel_->selectedSkill();
       envelopePanel_->setProject(fresh, authorScene_);
       envelopePanel_->selectSkill(skill);
