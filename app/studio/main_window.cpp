@@ -132,6 +132,8 @@ MainWindow::MainWindow(Mode mode, QWidget* parent) : QMainWindow(parent), mode_(
   buildPanels();
   buildActions();
   connect(runner_, &widgets::PlanRunner::progressChanged, this, &MainWindow::onProgress);
+  connect(runner_, &widgets::PlanRunner::started, this,
+          [this](int) { runGeneration_ = projectGeneration_; });
   connect(runner_, &widgets::PlanRunner::finished, this, &MainWindow::onRunFinished);
   connect(
       runner_, &widgets::PlanRunner::message, this,
@@ -473,6 +475,7 @@ bool MainWindow::openRobot(const widgets::RobotSource& source) {
   widgets::LoadedRobot robot = widgets::loadRobotSource(source, packageResolver(), meshes_);
   if (robot.scene) widgets::rememberRobotSource(source);
   runner_->cancel();
+  ++projectGeneration_;
   closeEditors();
   projectPath_.clear();
   auto shown = std::make_shared<project::LoadedProject>();
@@ -646,6 +649,7 @@ bool MainWindow::openProject(const QString& pathIn) {
     return false;
   }
   runner_->cancel();
+  ++projectGeneration_;  // a run still finishing belongs to the project closed here
   closeEditors();
   projectPath_ = path;
   loaded_ = std::make_shared<project::LoadedProject>(
@@ -1130,6 +1134,12 @@ void MainWindow::onProgress(const widgets::RunProgress& p) {
 void MainWindow::onRunFinished(const widgets::RunOutcome& outcome) {
   runAction_->setEnabled(true);
   cancelAction_->setEnabled(false);
+  if (runGeneration_ != projectGeneration_) {
+    appendLog(tr("run %1 ended after its project was closed: its results are dropped")
+                  .arg(outcome.record.number));
+    statusRun_->clear();
+    return;
+  }
   const auto& r = *outcome.result;
   runLog_ = std::make_shared<const tamp::RefinementLog>(r.log);
   verification_ = outcome.verification;
@@ -1149,6 +1159,14 @@ void MainWindow::onRunFinished(const widgets::RunOutcome& outcome) {
                             .arg(outcome.record.settings.seed)
                             .arg(outcome.seconds, 0, 'f', 2));
   } else {
+    // No plan: the previous run's is not current any more, so it is not
+    // shown as if it were (the timeline, the state panel, the 3D view).
+    plan_.reset();
+    timeline_->setPlan(nullptr);
+    inspector_->setPlan(nullptr);
+    trailAction_ = -1;
+    view_->setTrail({});
+    if (loaded_ && loaded_->scene) view_->setState(scene::SceneState(loaded_->scene));
     appendLog(tr("%1: %2").arg(tamp::toString(r.status), QString::fromStdString(r.reason)));
     statusRun_->setText(
         tr("%1: %2").arg(tamp::toString(r.status), QString::fromStdString(r.reason).left(160)));

@@ -192,6 +192,11 @@ class MainWindow : public QMainWindow {
   void authoringSelect(const QString& part, const QString& skill);
 
   Mode mode_ = Mode::Interactive;
+  // Runs' results belong to the project they ran on: every open bumps the
+  // generation, a run remembers the one it started in, and a result from an
+  // older one is dropped (PlanRunner::started/finished).
+  int projectGeneration_ = 0;
+  int runGeneration_ = -1;
   QString projectPath_;
   QStringList packagePaths_;
   std::shared_ptr<const project::LoadedProject> loaded_;

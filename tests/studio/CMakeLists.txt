@@ -47,3 +47,7 @@ add_dependencies(scripted_mode_test tasp-studio)
 # One source of truth for the planner settings: the project file's text.
 tasp_gui_test(NAME planner_settings_test SOURCES planner_settings_test.cpp LIBS tasp_studio_window)
 target_include_directories(planner_settings_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR})
+
+# Runs' results tagged with their project; the timeline after a cancel; Space.
+tasp_gui_test(NAME run_state_test SOURCES run_state_test.cpp LIBS tasp_studio_window)
+target_include_directories(run_state_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR})

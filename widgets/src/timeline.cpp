@@ -1,5 +1,6 @@
 // See timeline.hpp.
 #include "tasp/widgets/timeline.hpp"
+#include <QShortcut>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -152,12 +153,21 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
     b->setIcon(style()->standardIcon(icon));
     b->setToolTip(tip);
     connect(b, &QToolButton::clicked, this, slot);
+    // A click takes the focus to the timeline, so the Space that follows
+    // plays/pauses here instead of typing into the editor focused before.
+    b->setFocusPolicy(Qt::ClickFocus);
     row->addWidget(b);
     return b;
   };
   button(QStyle::SP_MediaSkipBackward, tr("Previous action"), &Timeline::previousAction);
   playButton_ = button(QStyle::SP_MediaPlay, tr("Play / pause (Space)"), &Timeline::togglePlay);
   button(QStyle::SP_MediaSkipForward, tr("Next action"), &Timeline::nextAction);
+  // Space plays/pauses only while the timeline (or a control of it) has the
+  // focus: an application-wide Space would take the key from every editor.
+  setFocusPolicy(Qt::ClickFocus);
+  auto* space = new QShortcut(QKeySequence(Qt::Key_Space), this);
+  space->setContext(Qt::WidgetWithChildrenShortcut);
+  connect(space, &QShortcut::activated, this, &Timeline::togglePlay);
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setRange(0, kSliderSteps);
   slider_->setAccessibleName(tr("Plan time"));
