@@ -798,20 +798,56 @@ bool MainWindow::saveCurrentAs() {
   auto* e = qobject_cast<QsciScintilla*>(tabs_->currentWidget());
   if (!e) return false;
   const QString f = QFileDialog::getSaveFileName(this, tr("Save As"), e->objectName());
-  if (f.isEmpty()) return false;
+  return !f.isEmpty() && saveAs(e->objectName(), f);
+}
+
+bool MainWindow::saveAs(const QString& documentPath, const QString& newPath) {
+  QsciScintilla* e = editorFor(documentPath);
+  if (!e) return false;
+  const QString f = absolute(newPath);
   if (!writeAll(f, e->text())) {
-    QMessageBox::warning(this, tr("Save As"), tr("Cannot write %1").arg(f));
+    warn(tr("Save As"), tr("Cannot write %1").arg(f));
     return false;
   }
   // The document now is the new file; the old one stays as it was on disk.
   editors_.erase(e->objectName());
-  e->setObjectName(absolute(f));
-  editors_[absolute(f)] = e;
-  if (auto* pe = qobject_cast<widgets::PddlEditor*>(e)) pe->setFileName(absolute(f));
+  e->setObjectName(f);
+  editors_[f] = e;
+  if (auto* pe = qobject_cast<widgets::PddlEditor*>(e)) pe->setFileName(f);
   e->setModified(false);
   tabs_->setTabText(tabs_->indexOf(e), QFileInfo(f).fileName());
-  tabs_->setTabToolTip(tabs_->indexOf(e), absolute(f));
+  tabs_->setTabToolTip(tabs_->indexOf(e), f);
+  repointProject(absolute(documentPath), f);
   return true;
+}
+
+void MainWindow::repointProject(const QString& from, const QString& to) {
+  if (from == projectPath_) {
+    // The project is the new file from now on: the next run loads it, and
+    // its relative file names are read from its folder.
+    projectPath_ = to;
+    addRecent(to);
+    updateTitle();
+    appendLog(tr("the project is now %1").arg(to));
+    if (QFileInfo(from).absolutePath() != QFileInfo(to).absolutePath())
+      appendLog(tr("its domain, problem and scene are now looked for beside %1").arg(to));
+    return;
+  }
+  // A file the project names: the project file names the new one (one undo
+  // step of its editor), so the next run reads what was just saved.
+  if (!loaded_ || !loaded_->project) return;
+  const auto& p = *loaded_->project;
+  const std::pair<const char*, std::string> named[] = {
+      {"domain", p.domainFile}, {"problem", p.problemFile}, {"scene", p.sceneFile}};
+  for (const auto& [key, file] : named) {
+    if (absolute(QString::fromStdString(p.resolve(file))) != from) continue;
+    const QString rel = QFileInfo(projectPath_).dir().relativeFilePath(to);
+    applyDocumentEdit(projectPath_, widgets::DocumentEdit{{std::string(key)},
+                                                          project::yamlString(rel.toStdString()),
+                                                          false,
+                                                          tr("%1: %2").arg(QString(key), rel)});
+    return;
+  }
 }
 
 bool MainWindow::saveAll() {

@@ -85,6 +85,9 @@ class MainWindow : public QMainWindow {
   void cancelRun();
   // Saves every modified document; false when one cannot be written.
   bool saveAll();
+  // File > Save As without the dialog: writes the document open at
+  // `documentPath` (absolute) to `newPath`, which it is from then on.
+  bool saveAs(const QString& documentPath, const QString& newPath);
   // Writes every modified document's text beside it (".NAME.tasp-autosave");
   // a timer calls it every 30 s, and openProject offers such copies back.
   void autosave();
@@ -171,6 +174,9 @@ class MainWindow : public QMainWindow {
   void openDialog();
   bool saveCurrent();
   bool saveCurrentAs();
+  // After Save As of `from` as `to`: the project file is `to` from now on,
+  // or the project file names `to` where it named `from`.
+  void repointProject(const QString& from, const QString& to);
   bool maybeSave();  // asks about unsaved documents; false: the user cancelled
   QsciScintilla* openEditor(const QString& path);
   void closeEditors();

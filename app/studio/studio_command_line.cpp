@@ -32,6 +32,36 @@ const QCommandLineOption kVideo("video", "Also make a video of the frames (needs
 
 constexpr int kMinSide = 200, kMaxSide = 8000;
 
+// QApplication's own options (`-platform offscreen`, `-style fusion`, ...),
+// which it takes out of argv itself; dropped here so the parser, which runs
+// before QApplication exists, does not refuse them.
+QStringList withoutQtOptions(const QStringList& arguments) {
+  static const QStringList withValue{
+      "platform",        "platformpluginpath", "platformtheme", "plugin",
+      "qwindowgeometry", "qwindowicon",        "qwindowtitle",  "session",
+      "display",         "geometry",           "style",         "stylesheet"};
+  static const QStringList flags{"reverse", "widgetcount", "nograb",       "dograb",
+                                 "sync",    "testability", "qmljsdebugger"};
+  QStringList kept;
+  for (qsizetype i = 0; i < arguments.size(); ++i) {
+    const QString& a = arguments[i];
+    if (i == 0 || !a.startsWith('-') || a == "--" || a == "-") {
+      kept << a;
+      continue;
+    }
+    QString name = a.mid(a.startsWith("--") ? 2 : 1);
+    const bool inlineValue = name.contains('=');
+    name = name.section('=', 0, 0);
+    if (withValue.contains(name)) {
+      if (!inlineValue) ++i;  // its value
+      continue;
+    }
+    if (flags.contains(name)) continue;
+    kept << a;
+  }
+  return kept;
+}
+
 // A finite number >= 0 (QString::toDouble accepts "nan" and "inf").
 std::optional<double> seconds(const QString& text) {
   bool ok = false;
@@ -55,7 +85,7 @@ StudioCommandLine::StudioCommandLine() {
 }
 
 StudioCommandLine::Outcome StudioCommandLine::parse(const QStringList& arguments) {
-  if (!parser_.parse(arguments)) {
+  if (!parser_.parse(withoutQtOptions(arguments))) {
     const QStringList unknown = parser_.unknownOptionNames();
     error_ = unknown.isEmpty()
                  ? parser_.errorText()

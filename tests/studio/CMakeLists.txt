@@ -51,3 +51,7 @@ target_include_directories(planner_settings_test SYSTEM PRIVATE ${QSCINTILLA_INC
 # Runs' results tagged with their project; the timeline after a cancel; Space.
 tasp_gui_test(NAME run_state_test SOURCES run_state_test.cpp LIBS tasp_studio_window)
 target_include_directories(run_state_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR})
+
+# File > Save As re-points the project.
+tasp_gui_test(NAME save_as_test SOURCES save_as_test.cpp LIBS tasp_studio_window)
+target_include_directories(save_as_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR})

@@ -181,6 +181,16 @@ class ScriptedModeTest : public QObject {
     QCOMPARE(m.captured(3).toULongLong(), static_cast<qulonglong>(seed));
   }
 
+  // Qt's own options still reach QApplication (the man page promises it).
+  void qtsOwnOptionsAreAccepted() {
+    QTemporaryDir dir;
+    const QString out = dir.filePath("fusion.png");
+    const Outcome o = runStudio({kSussman, "-style", "fusion", "--screenshot", out}, dir.path());
+    QVERIFY(o.finished);
+    QVERIFY2(o.code == 0, qPrintable(o.err));
+    QVERIFY(!QImage(out).isNull());
+  }
+
   void badArgumentsExit31NamingThem_data() {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<QString>("named");
