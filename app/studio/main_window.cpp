@@ -44,6 +44,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "disk_change_watch.hpp"
 #include "tasp/common/files.hpp"
 #include "tasp/motion/motion.hpp"
 #include "tasp/project/planner_options.hpp"
@@ -129,6 +130,14 @@ MainWindow::MainWindow(Mode mode, QWidget* parent) : QMainWindow(parent), mode_(
   resize(1400, 900);
   runner_ = new widgets::PlanRunner(this);
   settingsUndo_ = new QUndoStack(this);
+  diskWatch_ = new DiskChangeWatch(this);
+  connect(diskWatch_, &DiskChangeWatch::changed, this, [this](const QString& path) {
+    const QString msg = tr("%1 was changed on disk by another program; saving it will ask "
+                           "before overwriting")
+                            .arg(path);
+    appendLog(msg);
+    statusBar()->showMessage(msg, 10000);
+  });
   buildPanels();
   buildActions();
   connect(runner_, &widgets::PlanRunner::progressChanged, this, &MainWindow::onProgress);
@@ -602,6 +611,7 @@ QsciScintilla* MainWindow::openEditor(const QString& pathIn) {
   }
   editor->setObjectName(path);
   editors_[path] = editor;
+  diskWatch_->remember(path);
   const int tab = tabs_->addTab(editor, QFileInfo(path).fileName());
   tabs_->setTabToolTip(tab, path);
   connect(editor, &QsciScintilla::modificationChanged, this, [this, editor](bool modified) {
@@ -639,6 +649,7 @@ void MainWindow::closeEditors() {
       e->deleteLater();
     }
   editors_.clear();
+  diskWatch_->clear();
 }
 
 bool MainWindow::openProject(const QString& pathIn) {
@@ -777,6 +788,7 @@ bool MainWindow::saveCurrent() {
   auto* e = qobject_cast<QsciScintilla*>(tabs_->currentWidget());
   if (!e) return false;
   const QString path = e->objectName();
+  if (!mayOverwrite(path)) return false;
   if (auto* pe = qobject_cast<widgets::PddlEditor*>(e)) {
     QString error;
     if (!pe->saveFile(path, &error)) {
@@ -790,6 +802,7 @@ bool MainWindow::saveCurrent() {
     e->setModified(false);
   }
   QFile::remove(autosavePath(path));
+  diskWatch_->remember(path);
   statusBar()->showMessage(tr("Saved %1").arg(path), 3000);
   return true;
 }
@@ -810,7 +823,9 @@ bool MainWindow::saveAs(const QString& documentPath, const QString& newPath) {
     return false;
   }
   // The document now is the new file; the old one stays as it was on disk.
+  diskWatch_->forget(e->objectName());
   editors_.erase(e->objectName());
+  diskWatch_->remember(f);
   e->setObjectName(f);
   editors_[f] = e;
   if (auto* pe = qobject_cast<widgets::PddlEditor*>(e)) pe->setFileName(f);
@@ -855,16 +870,42 @@ bool MainWindow::saveAll() {
   for (auto& [path, ptr] : editors_) {
     QsciScintilla* e = ptr.data();
     if (!e || !e->isModified()) continue;
+    if (!mayOverwrite(path)) {
+      appendLog(tr("not saved: %1 was changed on disk").arg(path));
+      ok = false;
+      continue;
+    }
     bool saved = false;
     if (auto* pe = qobject_cast<widgets::PddlEditor*>(e))
       saved = pe->saveFile(path);
     else if ((saved = writeAll(path, e->text())))
       e->setModified(false);
-    if (saved) QFile::remove(autosavePath(path));
+    if (saved) {
+      QFile::remove(autosavePath(path));
+      diskWatch_->remember(path);
+    }
     ok = ok && saved;
     if (!saved) appendLog(tr("cannot write %1").arg(path));
   }
   return ok;
+}
+
+bool MainWindow::mayOverwrite(const QString& path) {
+  if (!diskWatch_->changedOnDisk(path)) return true;
+  const QString what =
+      tr("%1 was changed on disk by another program since TASP Studio read it.").arg(path);
+  if (mode_ == Mode::Scripted) {
+    warn(tr("Save"), what + tr(" Not overwritten."));
+    return false;
+  }
+  QMessageBox box(QMessageBox::Warning, tr("File changed on disk"),
+                  what + tr("\n\nOverwrite it with the editor's text?"), QMessageBox::NoButton,
+                  this);
+  auto* overwrite = box.addButton(tr("Overwrite"), QMessageBox::AcceptRole);
+  box.addButton(QMessageBox::Cancel);
+  box.setDefaultButton(QMessageBox::Cancel);
+  box.exec();
+  return box.clickedButton() == overwrite;
 }
 
 bool MainWindow::maybeSave() {

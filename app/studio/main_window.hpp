@@ -48,6 +48,8 @@ struct DocumentEdit;
 
 namespace tasp::studio {
 
+class DiskChangeWatch;
+
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
@@ -177,6 +179,10 @@ class MainWindow : public QMainWindow {
   // After Save As of `from` as `to`: the project file is `to` from now on,
   // or the project file names `to` where it named `from`.
   void repointProject(const QString& from, const QString& to);
+  // Before a save writes `path`: true unless another program changed it
+  // since the studio read or wrote it and the user does not overwrite it
+  // (scripted mode never overwrites such a file).
+  bool mayOverwrite(const QString& path);
   bool maybeSave();  // asks about unsaved documents; false: the user cancelled
   QsciScintilla* openEditor(const QString& path);
   void closeEditors();
@@ -201,6 +207,7 @@ class MainWindow : public QMainWindow {
   // Runs' results belong to the project they ran on: every open bumps the
   // generation, a run remembers the one it started in, and a result from an
   // older one is dropped (PlanRunner::started/finished).
+  DiskChangeWatch* diskWatch_ = nullptr;
   int projectGeneration_ = 0;
   int runGeneration_ = -1;
   QString projectPath_;

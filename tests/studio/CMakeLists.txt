@@ -55,3 +55,7 @@ target_include_directories(run_state_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DI
 # File > Save As re-points the project.
 tasp_gui_test(NAME save_as_test SOURCES save_as_test.cpp LIBS tasp_studio_window)
 target_include_directories(save_as_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR})
+
+# Files changed on disk by another program are not silently overwritten.
+tasp_gui_test(NAME disk_change_test SOURCES disk_change_test.cpp LIBS tasp_studio_window)
+target_include_directories(disk_change_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR})
