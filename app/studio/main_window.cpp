@@ -100,6 +100,16 @@ QString severityName(Severity s) {
   return "error";
 }
 
+// A setting's text as written into the project file: a choice is a name
+// (quoted when YAML would read it as something else); numbers and booleans
+// are written as they are.
+std::string plannerYamlValue(const std::string& key, const std::string& value) {
+  for (const auto& o : project::plannerOptions())
+    if (o.key == key && o.kind == project::PlannerOption::Kind::Choice)
+      return project::yamlString(value);
+  return value;
+}
+
 // One planner setting changed in the form. Doing and undoing both write the
 // value into the project file's text (a yaml_edit, one undo step of its
 // editor too), so the text stays the one source of truth whichever undo the
@@ -1145,10 +1155,11 @@ std::optional<std::string> MainWindow::setSetting(const std::string& key,
   // does not.
   QsciScintilla* e = editorFor(projectPath_);
   if (!e) return "no project file is open";
+  const std::string yamlValue = plannerYamlValue(key, value);
   const QByteArray text = e->text().toUtf8();
   const auto r = project::replaceYamlValue(
       std::string_view(text.constData(), static_cast<std::size_t>(text.size())),
-      {std::string("planner"), key}, value, true);
+      {std::string("planner"), key}, yamlValue, true);
   if (!r.ok()) return "cannot write planner." + key + " into the project file: " + r.error;
   settingsUndo_->push(new SettingCommand(
       key, project::optionValue(settings_, key), value,
@@ -1158,7 +1169,7 @@ std::optional<std::string> MainWindow::setSetting(const std::string& key,
             projectPath_,
             widgets::DocumentEdit{
                 {std::string("planner"), k},
-                v,
+                plannerYamlValue(k, v),
                 true,
                 tr("set %1 to %2").arg(QString::fromStdString(k), QString::fromStdString(v))});
         refreshSettingsForm();
