@@ -952,8 +952,17 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 void MainWindow::autosave() {
   if (mode_ == Mode::Scripted) return;
-  for (auto& [path, e] : editors_)
-    if (e && e->isModified()) writeAll(autosavePath(path), e->text());
+  for (auto& [path, e] : editors_) {
+    if (!e) continue;
+    const QString copy = autosavePath(path);
+    // Nothing unsaved (never edited, or undone back to the saved text): no
+    // copy, else the next start would offer it as work a crash lost.
+    if (!e->isModified() || e->text() == readAll(path)) {
+      if (QFile::exists(copy)) QFile::remove(copy);
+      continue;
+    }
+    writeAll(copy, e->text());
+  }
 }
 
 void MainWindow::offerRecovery() {

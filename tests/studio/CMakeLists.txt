@@ -59,3 +59,7 @@ target_include_directories(save_as_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR}
 # Files changed on disk by another program are not silently overwritten.
 tasp_gui_test(NAME disk_change_test SOURCES disk_change_test.cpp LIBS tasp_studio_window)
 target_include_directories(disk_change_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR})
+
+# Autosave copies: only unsaved work, nothing left once undone.
+tasp_gui_test(NAME autosave_test SOURCES autosave_test.cpp LIBS tasp_studio_window)
+target_include_directories(autosave_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR})
