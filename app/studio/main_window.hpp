@@ -48,10 +48,17 @@ struct DocumentEdit;
 
 namespace tasp::studio {
 
+class DiskChangeWatch;
+
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
-  explicit MainWindow(QWidget* parent = nullptr);
+  // Interactive: the user's window (saved layout and theme restored and
+  // saved, recent files, autosave and its recovery, dialogs). Scripted
+  // (tasp-studio --screenshot/--frames): none of these; errors go to stderr,
+  // so the output depends only on the arguments and nothing waits on a user.
+  enum class Mode { Interactive, Scripted };
+  explicit MainWindow(Mode mode = Mode::Interactive, QWidget* parent = nullptr);
   ~MainWindow() override;
 
   // Opens a project (its file, or a folder holding project.yaml) and the
@@ -80,6 +87,9 @@ class MainWindow : public QMainWindow {
   void cancelRun();
   // Saves every modified document; false when one cannot be written.
   bool saveAll();
+  // File > Save As without the dialog: writes the document open at
+  // `documentPath` (absolute) to `newPath`, which it is from then on.
+  bool saveAs(const QString& documentPath, const QString& newPath);
   // Writes every modified document's text beside it (".NAME.tasp-autosave");
   // a timer calls it every 30 s, and openProject offers such copies back.
   void autosave();
@@ -144,6 +154,10 @@ class MainWindow : public QMainWindow {
   QMessageBox* offerTrust();
   // Scripted runs (screenshots) show no dialog.
   void setTrustPrompt(bool on) { trustPrompt_ = on; }
+  [[nodiscard]] Mode mode() const { return mode_; }
+  // The status bar's account of the last run ("Solved: 4 actions (run 1,
+  // seed 1, 0.52 s)", or why there is no plan); scripted mode prints it.
+  [[nodiscard]] QString runStatus() const;
 
  Q_SIGNALS:
   void runFinished(bool solved);
@@ -162,6 +176,13 @@ class MainWindow : public QMainWindow {
   void openDialog();
   bool saveCurrent();
   bool saveCurrentAs();
+  // After Save As of `from` as `to`: the project file is `to` from now on,
+  // or the project file names `to` where it named `from`.
+  void repointProject(const QString& from, const QString& to);
+  // Before a save writes `path`: true unless another program changed it
+  // since the studio read or wrote it and the user does not overwrite it
+  // (scripted mode never overwrites such a file).
+  bool mayOverwrite(const QString& path);
   bool maybeSave();  // asks about unsaved documents; false: the user cancelled
   QsciScintilla* openEditor(const QString& path);
   void closeEditors();
@@ -176,10 +197,19 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void offerRecovery();
   void appendLog(const QString& line);
+  // A warning: a message box, or in scripted mode a line on stderr.
+  void warn(const QString& title, const QString& text);
   void buildAuthoring();  // the Scene and Envelope docks
   void resetAuthoring();  // after a project is opened
   void authoringSelect(const QString& part, const QString& skill);
 
+  Mode mode_ = Mode::Interactive;
+  // Runs' results belong to the project they ran on: every open bumps the
+  // generation, a run remembers the one it started in, and a result from an
+  // older one is dropped (PlanRunner::started/finished).
+  DiskChangeWatch* diskWatch_ = nullptr;
+  int projectGeneration_ = 0;
+  int runGeneration_ = -1;
   QString projectPath_;
   QStringList packagePaths_;
   std::shared_ptr<const project::LoadedProject> loaded_;
