@@ -134,32 +134,19 @@ std::optional<std::vector<double>> toolIk(Refinement& r, const scene::SceneState
   return res.solutions.front();
 }
 
-std::optional<std::vector<std::vector<double>>> cartesianChain(
-    Refinement& r, const scene::SceneState& state, const scene::JointGroup& group,
-    const scene::EndEffector& ee, const std::vector<double>& qFrom,
-    const scene::Transform& fromPose, const scene::Transform& toPose, int steps,
-    const collision::CollisionQuery& query, Stage stage, const std::string& what) {
-  std::vector<std::vector<double>> out{qFrom};
-  scene::SceneState seed = state;
-  setGroup(seed, r.robotIndex(), group, qFrom);
-  for (int k = 1; k <= steps; ++k) {
-    const double t = static_cast<double>(k) / steps;
-    scene::Transform target = toPose;
-    target.translation = fromPose.translation + t * (toPose.translation - fromPose.translation);
-    auto q = toolIk(r, seed, ee, target, query, stage, what, {.restarts = 2});
-    if (!q) return std::nullopt;
-    double jump = 0;
-    for (std::size_t i = 0; i < q->size(); ++i)
-      jump = std::max(jump, std::abs((*q)[i] - out.back()[i]));
-    if (jump > kMaxTrackingJump) {
-      r.fail(stage, Check::NoIk, what + " needs a joint jump of " + std::to_string(jump) + " rad",
-             {}, *q);
-      return std::nullopt;
-    }
-    out.push_back(*q);
-    setGroup(seed, r.robotIndex(), group, *q);
+std::optional<motion::CartesianPathResult> trackTool(Refinement& r, const scene::SceneState& state,
+                                                     motion::CartesianPathRequest request,
+                                                     Stage stage, const std::string& what) {
+  request.robot = r.robotIndex();
+  request.seed = r.rng()();
+  request.maxJointStep = kMaxTrackingJump;
+  motion::CartesianPathResult res =
+      motion::cartesianPath(r.world(), state, request, r.stepBudget());
+  if (res.status != motion::MotionStatus::Success) {
+    r.fail(stage, motionCheck(res.status), what + ": " + res.message, res.contacts);
+    return std::nullopt;
   }
-  return out;
+  return res;
 }
 
 std::vector<collision::CollisionQuery::MovingFurniture> movingFurniture(

@@ -2,8 +2,10 @@
 // from the object's set; IK for the contact pose with the object (and what
 // the skill `touches`) as contact bodies, for the pose before (picking:
 // backed off along the tool's approach axis; placing: 8 cm above) and after
-// (picking: lifted 8 cm; placing: backed off), each end tracked from the
-// contact solution as a Cartesian chain; head = arm plan to the pose
+// (picking: lifted 8 cm; placing: backed off), both tracked from the
+// contact solution as one Cartesian path (motion::cartesianPath, through
+// arm_motion's trackTool: bounded joint steps, the next contact solution
+// tried before failing); head = arm plan to the pose
 // before; skill = the two straight moves with attach/detach between them;
 // tail = arm plan to rest, or none (`tail: hold`).
 #include <algorithm>
@@ -18,7 +20,6 @@ using scene::SceneState;
 using scene::Transform;
 
 constexpr double kApproachDistance = 0.08;  // pre-grasp / pre-place back-off, metres
-constexpr int kChainSteps = 4;              // tracked poses per approach or retreat
 
 class MotionSkill final : public SkillClass {
  public:
@@ -100,28 +101,34 @@ class MotionSkill final : public SkillClass {
 
     // Contact first (the object and what the skill touches are contact
     // bodies: the fingers close on it), then the poses before and after,
-    // tracked from the contact solution.
+    // tracked from the contact solution as one Cartesian path (2 cm steps,
+    // the object carried from the contact on when picking, left there when
+    // placing); if the contact solution nearest the arm cannot be tracked
+    // to both ends, the next contact solution is tried.
     std::vector<int> touchObjects{*obj}, touchRobots;
     r.addTouched(touchObjects, touchRobots);
     const collision::CollisionQuery inContact = r.query(touchObjects, touchRobots);
-    auto qContact = toolIk(r, before, *ee, tool, inContact, Stage::Initiation, what);
-    if (!qContact) return r.failure();
+    motion::CartesianPathRequest chain;
+    chain.endEffector = ee->name;
+    chain.poses = {pre, tool, post};
+    chain.anchor = 1;
+    chain.grip = motion::CartesianPathRequest::Grip{*obj, picking};
+    chain.query = inContact;
+    auto tracked = trackTool(r, before, std::move(chain), Stage::Initiation, what);
+    if (!tracked) return r.failure();
+    const auto& rows = tracked->path.waypoints;
+    const auto contactRow = static_cast<std::ptrdiff_t>(tracked->poseWaypoints[1]);
+    std::vector<std::vector<double>> into(rows.begin(), rows.begin() + contactRow + 1);
+    std::vector<std::vector<double>> outOf(rows.begin() + contactRow, rows.end());
+    const std::vector<double> qPre = into.front();
     SceneState seeded = before;
-    setGroup(seeded, robot, *group, *qContact);
-    auto into = cartesianChain(r, seeded, *group, *ee, *qContact, tool, pre, kChainSteps, inContact,
-                               Stage::Initiation, "the approach of " + what);
-    if (!into) return r.failure();
-    std::reverse(into->begin(), into->end());  // pre -> contact
-    const std::vector<double> qPre = into->front();
+    setGroup(seeded, robot, *group, into.back());
     SceneState afterContact = seeded;
     if (picking)
       afterContact.attach(*obj, robot, ee->link);
     else
       afterContact.detach(*obj);
-    auto outOf = cartesianChain(r, afterContact, *group, *ee, *qContact, tool, post, kChainSteps,
-                                inContact, Stage::Initiation, "leaving " + what);
-    if (!outOf) return r.failure();
-    const std::vector<double> qPost = outOf->back();
+    const std::vector<double> qPost = outOf.back();
     // A placed object must be free where it is left (against other objects
     // too, which no check of the robot covers once the hand lets go) and
     // rest on its surface.
@@ -147,10 +154,10 @@ class MotionSkill final : public SkillClass {
     if (!head) return r.failure();
     SceneState atPre = before;
     setGroup(atPre, robot, *group, qPre);
-    auto approach = straightArm(r, atPre, *group, std::move(*into), inContact, Stage::Skill,
+    auto approach = straightArm(r, atPre, *group, std::move(into), inContact, Stage::Skill,
                                 (picking ? "approach '" : "lower '") + objName + "'");
     if (!approach) return r.failure();
-    auto leave = straightArm(r, afterContact, *group, std::move(*outOf), inContact, Stage::Skill,
+    auto leave = straightArm(r, afterContact, *group, std::move(outOf), inContact, Stage::Skill,
                              (picking ? "lift '" : "release '") + objName + "'");
     if (!leave) return r.failure();
     SceneState afterSkill = afterContact;

@@ -1,12 +1,13 @@
 // The trajectory-playback class (OpenDrawer, Open, Scoop, Spread): an
-// end-effector path in an argument's frame, tracked by IK pose by pose (each
-// seeded from the last, joint jumps refused), checked with the manipulated
+// end-effector path in an argument's frame, tracked pose by pose as a
+// Cartesian path (motion::cartesianPath: each pose from the configuration
+// before, joint jumps refused and named), checked with the manipulated
 // furniture and touched arguments as contact bodies; the furniture follows
 // the termination values along the path; the post-skill world is checked in
 // full. head = arm plan to the path's first pose, tail = arm plan to rest
 // (or none, `tail: hold`).
 #include <algorithm>
-#include <cmath>
+#include <limits>
 
 #include "builtin_skill_classes.hpp"
 #include "tasp/skills/arm_motion.hpp"
@@ -63,29 +64,24 @@ class PlaybackSkill final : public SkillClass {
     r.addTouched(heldObjects, touchRobots);
     const collision::CollisionQuery pathQuery = r.query(heldObjects, touchRobots);
 
-    // Track the path: the first pose from scratch, then each from the last.
+    // Track the path (motion::cartesianPath): the first pose by IK seeded
+    // from the arm, with every body counted (nothing is in contact yet),
+    // its solutions tried in cost order; then each pose from the one
+    // before. One tracked step per path pose: the path's poses are the
+    // skill segment's waypoints (the plan has one per pose), so the bound
+    // on a joint's travel holds between consecutive waypoints.
+    motion::CartesianPathRequest track;
+    track.endEffector = ee->name;
+    for (const Transform& p : spec.path) track.poses.push_back(*objPose * p);
+    track.anchor = 0;
+    track.anchorQuery = r.query();
+    track.query = pathQuery;
+    track.maxTranslationStep = std::numeric_limits<double>::infinity();
+    track.maxRotationStep = std::numeric_limits<double>::infinity();
+    auto tracked = trackTool(r, before, std::move(track), Stage::Skill, "the path of " + spec.name);
+    if (!tracked) return r.failure();
     std::vector<std::vector<double>> qs;
-    SceneState seed = before;
-    for (std::size_t i = 0; i < spec.path.size(); ++i) {
-      const Transform target = *objPose * spec.path[i];
-      const bool first = i == 0;
-      auto q = toolIk(r, seed, *ee, target, first ? r.query() : pathQuery, Stage::Skill,
-                      "path pose " + std::to_string(i + 1) + " of " + spec.name,
-                      {.restarts = first ? std::size_t{40} : std::size_t{4}});
-      if (!q) return r.failure();
-      if (!first) {
-        double jump = 0;
-        for (std::size_t k = 0; k < q->size(); ++k)
-          jump = std::max(jump, std::abs((*q)[k] - qs.back()[k]));
-        if (jump > kMaxTrackingJump)
-          return r.fail(Stage::Skill, Check::NoIk,
-                        "path pose " + std::to_string(i + 1) + " of " + spec.name +
-                            " needs a joint jump of " + std::to_string(jump) + " rad",
-                        {}, *q);
-      }
-      qs.push_back(*q);
-      setGroup(seed, robot, *group, *q);
-    }
+    for (std::size_t row : tracked->poseWaypoints) qs.push_back(tracked->path.waypoints[row]);
 
     auto head = planArm(r, before, *group, qs.front(), SegmentKind::Head, Stage::Head,
                         "to the start of " + spec.name);

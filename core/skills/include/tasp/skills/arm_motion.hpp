@@ -1,13 +1,14 @@
 #pragma once
 // core/skills arm motion: the helpers skill classes share to move an arm —
 // joint-space plans (OMPL) and checked straight moves as segments, IK for a
-// tool pose, and Cartesian chains tracked pose by pose. Each records its
+// tool pose, and tool paths tracked pose by pose (motion::cartesianPath). Each records its
 // failure in the Refinement and returns nullopt, so a class can return
 // r.failure() at once.
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "tasp/motion/cartesian_path.hpp"
 #include "tasp/skills/refinement.hpp"
 
 namespace tasp::skills {
@@ -50,17 +51,19 @@ std::optional<std::vector<double>> toolIk(Refinement& r, const scene::SceneState
                                           const collision::CollisionQuery& query, Stage stage,
                                           const std::string& what, const ToolIk& options = {});
 
-// A straight Cartesian move of the tool from `fromPose` (where `qFrom` puts
-// it) to `toPose` (same orientation), as configurations tracked by IK at
-// `steps` poses, each seeded from the one before, refusing joint jumps over
-// kMaxTrackingJump: a joint-space line between the ends can swing the arm
-// through what the hand reaches into.
-inline constexpr double kMaxTrackingJump = 0.6;  // rad between consecutive tracked poses
-std::optional<std::vector<std::vector<double>>> cartesianChain(
-    Refinement& r, const scene::SceneState& state, const scene::JointGroup& group,
-    const scene::EndEffector& ee, const std::vector<double>& qFrom,
-    const scene::Transform& fromPose, const scene::Transform& toPose, int steps,
-    const collision::CollisionQuery& query, Stage stage, const std::string& what);
+// Tool poses tracked as a Cartesian path (motion::cartesianPath: the
+// anchor pose by IK seeded from the arm in `state`, its solutions tried in
+// cost order, then every other pose from the configuration before it, with
+// null-space drift to mid-range on redundant arms). `request` names the
+// poses, anchor, queries and grip; the robot, the random seed and the bound
+// on any joint's travel between consecutive tracked configurations
+// (kMaxTrackingJump: more would be a jump, not a motion) are set here.
+// On failure the path's message (which pose, which joint would jump and by
+// how much, or what collides) is recorded after `what`.
+inline constexpr double kMaxTrackingJump = 0.6;  // rad (m) between consecutive tracked poses
+std::optional<motion::CartesianPathResult> trackTool(Refinement& r, const scene::SceneState& state,
+                                                     motion::CartesianPathRequest request,
+                                                     Stage stage, const std::string& what);
 
 // The furniture a segment moves, as a query's moving furniture (rule 3 of
 // docs/tasp-plan.md's collision semantics).
