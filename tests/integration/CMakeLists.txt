@@ -125,3 +125,11 @@ gtest_discover_tests(generality_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 150
 if(TASP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(hostile_test PRIVATE -Wno-maybe-uninitialized)
 endif()
+
+# The skills' Cartesian chains through motion::cartesianPath (issue 20).
+add_executable(cartesian_skill_test cartesian_skill_test.cpp)
+target_link_libraries(cartesian_skill_test PRIVATE tasp_build_flags tasp::tamp tasp::project
+                      tasp::skills tasp::motion tasp::collision tasp::scene GTest::gtest_main)
+target_compile_definitions(cartesian_skill_test PRIVATE TASP_PROJECTS="${CMAKE_SOURCE_DIR}/projects"
+                                                        TASP_SANITIZED=$<BOOL:${TASP_SANITIZE}>)
+gtest_discover_tests(cartesian_skill_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
