@@ -114,7 +114,10 @@ class MotionSkill final : public SkillClass {
     chain.anchor = 1;
     chain.grip = motion::CartesianPathRequest::Grip{*obj, picking};
     chain.query = inContact;
-    auto tracked = trackTool(r, before, std::move(chain), Stage::Initiation, what);
+    // (Its failures count the poses in this order.)
+    const std::string poses =
+        picking ? "pre-grasp, " + what + ", lift" : "pre-place, " + what + ", retreat";
+    auto tracked = trackTool(r, before, std::move(chain), Stage::Initiation, poses);
     if (!tracked) return r.failure();
     const auto& rows = tracked->path.waypoints;
     const auto contactRow = static_cast<std::ptrdiff_t>(tracked->poseWaypoints[1]);

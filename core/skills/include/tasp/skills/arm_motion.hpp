@@ -1,9 +1,9 @@
 #pragma once
 // core/skills arm motion: the helpers skill classes share to move an arm —
 // joint-space plans (OMPL) and checked straight moves as segments, IK for a
-// tool pose, and tool paths tracked pose by pose (motion::cartesianPath). Each records its
-// failure in the Refinement and returns nullopt, so a class can return
-// r.failure() at once.
+// tool pose, and tool paths tracked pose by pose (motion::cartesianPath).
+// Each records its failure in the Refinement and returns nullopt, so a class
+// can return r.failure() at once.
 #include <optional>
 #include <string>
 #include <vector>
