@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -278,11 +277,22 @@ TEST(CartesianSkills, APathThatMustJumpFailsNamingTheJoint) {
   EXPECT_FALSE(jump.success);
   EXPECT_EQ(jump.attempt.stage, skills::Stage::Skill) << jump.attempt.message;
   EXPECT_EQ(jump.attempt.check, skills::Check::NoIk) << jump.attempt.message;
-  std::smatch m;
-  const std::regex named(
-      R"(the path of Swing: cannot track pose 2 of 2 .*: (panda_joint[1-7]) would jump ([0-9.]+) in one step \(bound 0\.600\))");
-  ASSERT_TRUE(std::regex_search(jump.attempt.message, m, named)) << jump.attempt.message;
-  EXPECT_GT(std::stod(m[2].str()), skills::kMaxTrackingJump) << jump.attempt.message;
+  // "the path of Swing: cannot track pose 2 of 2 at (x, y, z): JOINT would
+  // jump J in one step (bound 0.600) (...)"
+  const std::string& msg = jump.attempt.message;
+  EXPECT_EQ(msg.rfind("the path of Swing: cannot track pose 2 of 2 at (", 0), 0u) << msg;
+  const auto verb = msg.find(" would jump ");
+  ASSERT_NE(verb, std::string::npos) << msg;
+  const auto name = msg.rfind(' ', verb - 1) + 1;
+  const std::string joint = msg.substr(name, verb - name);
+  bool ofTheArm = false;
+  for (int v : arm.variables)
+    ofTheArm = ofTheArm || inst.model->variables()[static_cast<std::size_t>(v)].name == joint;
+  EXPECT_TRUE(ofTheArm) << "'" << joint << "' is not a joint of the arm: " << msg;
+  std::size_t used = 0;
+  const double by = std::stod(msg.substr(verb + 12), &used);
+  EXPECT_GT(by, skills::kMaxTrackingJump) << msg;
+  EXPECT_EQ(msg.compare(verb + 12 + used, 26, " in one step (bound 0.600)"), 0) << msg;
   std::printf("one 2.4 rad step: %s\n", jump.attempt.message.c_str());
 
   spec.path.clear();
