@@ -42,7 +42,9 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
+#include "disk_change_watch.hpp"
 #include "tasp/common/files.hpp"
 #include "tasp/motion/motion.hpp"
 #include "tasp/project/planner_options.hpp"
@@ -98,44 +100,59 @@ QString severityName(Severity s) {
   return "error";
 }
 
-// One planner setting changed in the form.
+// A setting's text as written into the project file: a choice is a name
+// (quoted when YAML would read it as something else); numbers and booleans
+// are written as they are.
+std::string plannerYamlValue(const std::string& key, const std::string& value) {
+  for (const auto& o : project::plannerOptions())
+    if (o.key == key && o.kind == project::PlannerOption::Kind::Choice)
+      return project::yamlString(value);
+  return value;
+}
+
+// One planner setting changed in the form. Doing and undoing both write the
+// value into the project file's text (a yaml_edit, one undo step of its
+// editor too), so the text stays the one source of truth whichever undo the
+// user reaches for.
 class SettingCommand : public QUndoCommand {
  public:
-  SettingCommand(project::PlannerSettings& s, std::string key, std::string before,
-                 std::string after, std::function<void()> refresh)
-      : s_(s),
-        key_(std::move(key)),
+  SettingCommand(std::string key, std::string before, std::string after,
+                 std::function<void(const std::string& key, const std::string& value)> apply)
+      : key_(std::move(key)),
         before_(std::move(before)),
         after_(std::move(after)),
-        refresh_(std::move(refresh)) {
+        apply_(std::move(apply)) {
     setText(QString::fromStdString("set " + key_ + " to " + after_));
   }
-  void undo() override {
-    project::setOptionValue(s_, key_, before_);
-    refresh_();
-  }
-  void redo() override {
-    project::setOptionValue(s_, key_, after_);
-    refresh_();
-  }
+  void undo() override { apply_(key_, before_); }
+  void redo() override { apply_(key_, after_); }
 
  private:
-  project::PlannerSettings& s_;
   std::string key_, before_, after_;
-  std::function<void()> refresh_;
+  std::function<void(const std::string&, const std::string&)> apply_;
 };
 
 }  // namespace
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+MainWindow::MainWindow(Mode mode, QWidget* parent) : QMainWindow(parent), mode_(mode) {
   setObjectName("TaspStudio");
   setWindowTitle("TASP Studio");
   resize(1400, 900);
   runner_ = new widgets::PlanRunner(this);
   settingsUndo_ = new QUndoStack(this);
+  diskWatch_ = new DiskChangeWatch(this);
+  connect(diskWatch_, &DiskChangeWatch::changed, this, [this](const QString& path) {
+    const QString msg = tr("%1 was changed on disk by another program; saving it will ask "
+                           "before overwriting")
+                            .arg(path);
+    appendLog(msg);
+    statusBar()->showMessage(msg, 10000);
+  });
   buildPanels();
   buildActions();
   connect(runner_, &widgets::PlanRunner::progressChanged, this, &MainWindow::onProgress);
+  connect(runner_, &widgets::PlanRunner::started, this,
+          [this](int) { runGeneration_ = projectGeneration_; });
   connect(runner_, &widgets::PlanRunner::finished, this, &MainWindow::onRunFinished);
   connect(
       runner_, &widgets::PlanRunner::message, this,
@@ -143,12 +160,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto* autosaveTimer = new QTimer(this);
   autosaveTimer->setInterval(kAutosaveMs);
   connect(autosaveTimer, &QTimer::timeout, this, &MainWindow::autosave);
-  autosaveTimer->start();
-
-  QSettings st;
-  restoreGeometry(st.value("window/geometry").toByteArray());
-  restoreState(st.value("window/state").toByteArray());
-  setDarkTheme(st.value("window/dark", false).toBool());
+  if (mode_ == Mode::Scripted) {
+    trustPrompt_ = false;  // a screenshot runs nothing, asks nothing
+    setDarkTheme(false);
+  } else {
+    autosaveTimer->start();
+    QSettings st;
+    restoreGeometry(st.value("window/geometry").toByteArray());
+    restoreState(st.value("window/state").toByteArray());
+    setDarkTheme(st.value("window/dark", false).toBool());
+  }
   rebuildRecentMenu();
   updateTitle();
 }
@@ -430,6 +451,7 @@ void MainWindow::rebuildRecentMenu() {
 }
 
 void MainWindow::addRecent(const QString& path) {
+  if (mode_ == Mode::Scripted) return;  // the user's list is not a script's
   QSettings st;
   QStringList recent = st.value("recent").toStringList();
   recent.removeAll(path);
@@ -472,6 +494,7 @@ bool MainWindow::openRobot(const widgets::RobotSource& source) {
   widgets::LoadedRobot robot = widgets::loadRobotSource(source, packageResolver(), meshes_);
   if (robot.scene) widgets::rememberRobotSource(source);
   runner_->cancel();
+  ++projectGeneration_;
   closeEditors();
   projectPath_.clear();
   auto shown = std::make_shared<project::LoadedProject>();
@@ -598,6 +621,7 @@ QsciScintilla* MainWindow::openEditor(const QString& pathIn) {
   }
   editor->setObjectName(path);
   editors_[path] = editor;
+  diskWatch_->remember(path);
   const int tab = tabs_->addTab(editor, QFileInfo(path).fileName());
   tabs_->setTabToolTip(tab, path);
   connect(editor, &QsciScintilla::modificationChanged, this, [this, editor](bool modified) {
@@ -635,16 +659,18 @@ void MainWindow::closeEditors() {
       e->deleteLater();
     }
   editors_.clear();
+  diskWatch_->clear();
 }
 
 bool MainWindow::openProject(const QString& pathIn) {
   const QString path =
       absolute(QString::fromStdString(project::projectFilePath(pathIn.toStdString())));
   if (!QFileInfo::exists(path)) {
-    QMessageBox::warning(this, tr("Open Project"), tr("%1 does not exist.").arg(path));
+    warn(tr("Open Project"), tr("%1 does not exist.").arg(path));
     return false;
   }
   runner_->cancel();
+  ++projectGeneration_;  // a run still finishing belongs to the project closed here
   closeEditors();
   projectPath_ = path;
   loaded_ = std::make_shared<project::LoadedProject>(
@@ -655,7 +681,9 @@ bool MainWindow::openProject(const QString& pathIn) {
   timeline_->setPlan(nullptr);
   inspector_->setPlan(nullptr);
   refinements_->setLog(nullptr);
-  if (loaded_->project) settings_ = loaded_->project->planner;
+  // A project file that does not load has no settings: defaults until its
+  // text loads (reloadEditedDocuments, run), never the previous project's.
+  settings_ = loaded_->project ? loaded_->project->planner : project::PlannerSettings{};
   settingsUndo_->clear();
   refreshSettingsForm();
   // Every file of the project in an editor, even when it has errors.
@@ -770,19 +798,21 @@ bool MainWindow::saveCurrent() {
   auto* e = qobject_cast<QsciScintilla*>(tabs_->currentWidget());
   if (!e) return false;
   const QString path = e->objectName();
+  if (!mayOverwrite(path)) return false;
   if (auto* pe = qobject_cast<widgets::PddlEditor*>(e)) {
     QString error;
     if (!pe->saveFile(path, &error)) {
-      QMessageBox::warning(this, tr("Save"), tr("Cannot write %1: %2").arg(path, error));
+      warn(tr("Save"), tr("Cannot write %1: %2").arg(path, error));
       return false;
     }
   } else if (!writeAll(path, e->text())) {
-    QMessageBox::warning(this, tr("Save"), tr("Cannot write %1").arg(path));
+    warn(tr("Save"), tr("Cannot write %1").arg(path));
     return false;
   } else {
     e->setModified(false);
   }
   QFile::remove(autosavePath(path));
+  diskWatch_->remember(path);
   statusBar()->showMessage(tr("Saved %1").arg(path), 3000);
   return true;
 }
@@ -791,20 +821,58 @@ bool MainWindow::saveCurrentAs() {
   auto* e = qobject_cast<QsciScintilla*>(tabs_->currentWidget());
   if (!e) return false;
   const QString f = QFileDialog::getSaveFileName(this, tr("Save As"), e->objectName());
-  if (f.isEmpty()) return false;
+  return !f.isEmpty() && saveAs(e->objectName(), f);
+}
+
+bool MainWindow::saveAs(const QString& documentPath, const QString& newPath) {
+  QsciScintilla* e = editorFor(documentPath);
+  if (!e) return false;
+  const QString f = absolute(newPath);
   if (!writeAll(f, e->text())) {
-    QMessageBox::warning(this, tr("Save As"), tr("Cannot write %1").arg(f));
+    warn(tr("Save As"), tr("Cannot write %1").arg(f));
     return false;
   }
   // The document now is the new file; the old one stays as it was on disk.
+  diskWatch_->forget(e->objectName());
   editors_.erase(e->objectName());
-  e->setObjectName(absolute(f));
-  editors_[absolute(f)] = e;
-  if (auto* pe = qobject_cast<widgets::PddlEditor*>(e)) pe->setFileName(absolute(f));
+  diskWatch_->remember(f);
+  e->setObjectName(f);
+  editors_[f] = e;
+  if (auto* pe = qobject_cast<widgets::PddlEditor*>(e)) pe->setFileName(f);
   e->setModified(false);
   tabs_->setTabText(tabs_->indexOf(e), QFileInfo(f).fileName());
-  tabs_->setTabToolTip(tabs_->indexOf(e), absolute(f));
+  tabs_->setTabToolTip(tabs_->indexOf(e), f);
+  repointProject(absolute(documentPath), f);
   return true;
+}
+
+void MainWindow::repointProject(const QString& from, const QString& to) {
+  if (from == projectPath_) {
+    // The project is the new file from now on: the next run loads it, and
+    // its relative file names are read from its folder.
+    projectPath_ = to;
+    addRecent(to);
+    updateTitle();
+    appendLog(tr("the project is now %1").arg(to));
+    if (QFileInfo(from).absolutePath() != QFileInfo(to).absolutePath())
+      appendLog(tr("its domain, problem and scene are now looked for beside %1").arg(to));
+    return;
+  }
+  // A file the project names: the project file names the new one (one undo
+  // step of its editor), so the next run reads what was just saved.
+  if (!loaded_ || !loaded_->project) return;
+  const auto& p = *loaded_->project;
+  const std::pair<const char*, std::string> named[] = {
+      {"domain", p.domainFile}, {"problem", p.problemFile}, {"scene", p.sceneFile}};
+  for (const auto& [key, file] : named) {
+    if (absolute(QString::fromStdString(p.resolve(file))) != from) continue;
+    const QString rel = QFileInfo(projectPath_).dir().relativeFilePath(to);
+    applyDocumentEdit(projectPath_, widgets::DocumentEdit{{std::string(key)},
+                                                          project::yamlString(rel.toStdString()),
+                                                          false,
+                                                          tr("%1: %2").arg(QString(key), rel)});
+    return;
+  }
 }
 
 bool MainWindow::saveAll() {
@@ -812,19 +880,46 @@ bool MainWindow::saveAll() {
   for (auto& [path, ptr] : editors_) {
     QsciScintilla* e = ptr.data();
     if (!e || !e->isModified()) continue;
+    if (!mayOverwrite(path)) {
+      appendLog(tr("not saved: %1 was changed on disk").arg(path));
+      ok = false;
+      continue;
+    }
     bool saved = false;
     if (auto* pe = qobject_cast<widgets::PddlEditor*>(e))
       saved = pe->saveFile(path);
     else if ((saved = writeAll(path, e->text())))
       e->setModified(false);
-    if (saved) QFile::remove(autosavePath(path));
+    if (saved) {
+      QFile::remove(autosavePath(path));
+      diskWatch_->remember(path);
+    }
     ok = ok && saved;
     if (!saved) appendLog(tr("cannot write %1").arg(path));
   }
   return ok;
 }
 
+bool MainWindow::mayOverwrite(const QString& path) {
+  if (!diskWatch_->changedOnDisk(path)) return true;
+  const QString what =
+      tr("%1 was changed on disk by another program since TASP Studio read it.").arg(path);
+  if (mode_ == Mode::Scripted) {
+    warn(tr("Save"), what + tr(" Not overwritten."));
+    return false;
+  }
+  QMessageBox box(QMessageBox::Warning, tr("File changed on disk"),
+                  what + tr("\n\nOverwrite it with the editor's text?"), QMessageBox::NoButton,
+                  this);
+  auto* overwrite = box.addButton(tr("Overwrite"), QMessageBox::AcceptRole);
+  box.addButton(QMessageBox::Cancel);
+  box.setDefaultButton(QMessageBox::Cancel);
+  box.exec();
+  return box.clickedButton() == overwrite;
+}
+
 bool MainWindow::maybeSave() {
+  if (mode_ == Mode::Scripted) return true;  // a script edits nothing and is asked nothing
   QStringList dirty;
   for (auto& [path, e] : editors_)
     if (e && e->isModified()) dirty << QFileInfo(path).fileName();
@@ -847,18 +942,33 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     return;
   }
   runner_->cancel();
-  QSettings st;
-  st.setValue("window/geometry", saveGeometry());
-  st.setValue("window/state", saveState());
+  if (mode_ == Mode::Interactive) {
+    QSettings st;
+    st.setValue("window/geometry", saveGeometry());
+    st.setValue("window/state", saveState());
+  }
   event->accept();
 }
 
 void MainWindow::autosave() {
-  for (auto& [path, e] : editors_)
-    if (e && e->isModified()) writeAll(autosavePath(path), e->text());
+  if (mode_ == Mode::Scripted) return;
+  for (auto& [path, e] : editors_) {
+    if (!e) continue;
+    const QString copy = autosavePath(path);
+    // Nothing unsaved (never edited, or undone back to the saved text): no
+    // copy, else the next start would offer it as work a crash lost.
+    if (!e->isModified() || e->text() == readAll(path)) {
+      if (QFile::exists(copy)) QFile::remove(copy);
+      continue;
+    }
+    writeAll(copy, e->text());
+  }
 }
 
 void MainWindow::offerRecovery() {
+  // A scripted run neither offers nor deletes them: they are the next
+  // interactive session's to offer.
+  if (mode_ == Mode::Scripted) return;
   // Autosaved copies newer than their file and different from it are work a
   // crash would have lost: offer them back (the environment variable lets
   // scripts and tests answer without a dialog).
@@ -901,6 +1011,17 @@ void MainWindow::updateTitle() {
                       : QFileInfo(projectPath_).dir().dirName() + "/" +
                             QFileInfo(projectPath_).fileName() + "[*] - TASP Studio"));
 }
+
+void MainWindow::warn(const QString& title, const QString& text) {
+  if (mode_ == Mode::Scripted) {
+    std::fprintf(stderr, "tasp-studio: %s: %s\n", title.toLocal8Bit().constData(),
+                 text.toLocal8Bit().constData());
+    return;
+  }
+  QMessageBox::warning(this, title, text);
+}
+
+QString MainWindow::runStatus() const { return statusRun_->text(); }
 
 void MainWindow::appendLog(const QString& line) {
   log_->appendPlainText(QDateTime::currentDateTime().toString("hh:mm:ss ") + line);
@@ -1037,8 +1158,31 @@ std::optional<std::string> MainWindow::setSetting(const std::string& key,
                                                   const std::string& value) {
   project::PlannerSettings probe = settings_;
   if (auto err = project::setOptionValue(probe, key, value)) return err;
-  settingsUndo_->push(new SettingCommand(settings_, key, project::optionValue(settings_, key),
-                                         value, [this] { refreshSettingsForm(); }));
+  // The value goes into the project file's text: refused when that text
+  // cannot take it (not YAML, or the planner section written in a way
+  // yaml_edit cannot delimit), so the form never holds a setting the file
+  // does not.
+  QsciScintilla* e = editorFor(projectPath_);
+  if (!e) return "no project file is open";
+  const std::string yamlValue = plannerYamlValue(key, value);
+  const QByteArray text = e->text().toUtf8();
+  const auto r = project::replaceYamlValue(
+      std::string_view(text.constData(), static_cast<std::size_t>(text.size())),
+      {std::string("planner"), key}, yamlValue, true);
+  if (!r.ok()) return "cannot write planner." + key + " into the project file: " + r.error;
+  settingsUndo_->push(new SettingCommand(
+      key, project::optionValue(settings_, key), value,
+      [this](const std::string& k, const std::string& v) {
+        project::setOptionValue(settings_, k, v);
+        applyDocumentEdit(
+            projectPath_,
+            widgets::DocumentEdit{
+                {std::string("planner"), k},
+                plannerYamlValue(k, v),
+                true,
+                tr("set %1 to %2").arg(QString::fromStdString(k), QString::fromStdString(v))});
+        refreshSettingsForm();
+      }));
   return std::nullopt;
 }
 
@@ -1061,6 +1205,10 @@ bool MainWindow::run() {
     if (auto* d = findChild<QDockWidget*>("dock.problems")) d->raise();
     return false;
   }
+  // F5 plans exactly what the files say: the settings are the saved
+  // project file's, whatever the form showed before.
+  settings_ = fresh->project->planner;
+  refreshSettingsForm();
   if (view_->scene() != fresh->scene) view_->setScene(fresh->scene);
   runAction_->setEnabled(false);
   cancelAction_->setEnabled(true);
@@ -1083,6 +1231,12 @@ void MainWindow::onProgress(const widgets::RunProgress& p) {
 void MainWindow::onRunFinished(const widgets::RunOutcome& outcome) {
   runAction_->setEnabled(true);
   cancelAction_->setEnabled(false);
+  if (runGeneration_ != projectGeneration_) {
+    appendLog(tr("run %1 ended after its project was closed: its results are dropped")
+                  .arg(outcome.record.number));
+    statusRun_->clear();
+    return;
+  }
   const auto& r = *outcome.result;
   runLog_ = std::make_shared<const tamp::RefinementLog>(r.log);
   verification_ = outcome.verification;
@@ -1102,6 +1256,14 @@ void MainWindow::onRunFinished(const widgets::RunOutcome& outcome) {
                             .arg(outcome.record.settings.seed)
                             .arg(outcome.seconds, 0, 'f', 2));
   } else {
+    // No plan: the previous run's is not current any more, so it is not
+    // shown as if it were (the timeline, the state panel, the 3D view).
+    plan_.reset();
+    timeline_->setPlan(nullptr);
+    inspector_->setPlan(nullptr);
+    trailAction_ = -1;
+    view_->setTrail({});
+    if (loaded_ && loaded_->scene) view_->setState(scene::SceneState(loaded_->scene));
     appendLog(tr("%1: %2").arg(tamp::toString(r.status), QString::fromStdString(r.reason)));
     statusRun_->setText(
         tr("%1: %2").arg(tamp::toString(r.status), QString::fromStdString(r.reason).left(160)));
@@ -1414,6 +1576,9 @@ void MainWindow::reloadEditedDocuments() {
     auto fresh = std::make_shared<const project::LoadedProject>(project::loadProjectFromString(
         e->text().toStdString(), projectPath_.toStdString(), meshes_, packageResolver()));
     if (fresh->project) {
+      // The Planner form shows what the project file's text says.
+      settings_ = fresh->project->planner;
+      refreshSettingsForm();
       const QString skill = envelopePanel_->selectedSkill();
       envelopePanel_->setProject(fresh, authorScene_);
       envelopePanel_->selectSkill(skill);
