@@ -136,3 +136,11 @@ target_compile_definitions(batch_cli_test PRIVATE TASP_CLI="$<TARGET_FILE:tasp>"
                                                   TASP_PROJECTS="${CMAKE_SOURCE_DIR}/projects")
 add_dependencies(batch_cli_test tasp)
 gtest_discover_tests(batch_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The skills' Cartesian chains through motion::cartesianPath (issue 20).
+add_executable(cartesian_skill_test cartesian_skill_test.cpp)
+target_link_libraries(cartesian_skill_test PRIVATE tasp_build_flags tasp::tamp tasp::project
+                      tasp::skills tasp::motion tasp::collision tasp::scene GTest::gtest_main)
+target_compile_definitions(cartesian_skill_test PRIVATE TASP_PROJECTS="${CMAKE_SOURCE_DIR}/projects"
+                                                        TASP_SANITIZED=$<BOOL:${TASP_SANITIZE}>)
+gtest_discover_tests(cartesian_skill_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
