@@ -279,7 +279,7 @@ RobotProjectResult writeRobotProject(const scene::RobotInstance& robot,
   projectText +=
       "obstruction_predicate: blocks\n"
       "planner: {time_limit: 60, seed: 1, samples_per_action: 8, max_replans: 5,\n"
-      "          task_planner: gbfs, motion_planner: rrtconnect, motion_time_limit: 2,\n"
+      "          task_planner: astar, motion_planner: rrtconnect, motion_time_limit: 2,\n"
       "          resolution: 0.02, failure_reasoning: true}\n"
       "objects:\n"
       "  # Top-down grasps: the tool's z axis down, in two headings.\n"

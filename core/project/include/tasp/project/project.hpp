@@ -36,7 +36,10 @@ struct PlannerSettings {
   std::uint64_t seed = 1;
   int samplesPerAction = 20;  // initiation samples tried per action refinement
   int maxReplans = 20;        // task plans tried
-  std::string taskPlanner = "gbfs";
+  // A* (LM-cut): the shortest task plans on every shipped project and
+  // generated family member (tamp_bench --task-planners), where greedy
+  // searches add detours (issue 13); shipped projects name their own.
+  std::string taskPlanner = "astar";
   std::string motionPlanner = "rrtconnect";
   double motionTimeLimit = 2.0;  // seconds per head/tail motion plan
   double resolution = 0.02;      // collision-check resolution of trajectories
