@@ -5,23 +5,9 @@
 
 #include <cmath>
 
+#include "tasp/common/sanitizers.hpp"
+
 namespace tasp::cli {
-
-namespace {
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-
-}  // namespace
 
 std::string applyMemoryLimit(std::optional<double> mb) {
   rlim_t bytes = 0;

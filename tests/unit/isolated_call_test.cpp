@@ -2,6 +2,7 @@
 // in the child reaches the caller as its own status, and this process goes
 // on unharmed.
 #include "tasp/common/isolated_call.hpp"
+#include "tasp/common/sanitizers.hpp"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -23,17 +24,7 @@ using tasp::IsolationLimits;
 using tasp::runIsolated;
 using Status = IsolatedResult::Status;
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAsan = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAsan = true;
-#else
-constexpr bool kAsan = false;
-#endif
-#else
-constexpr bool kAsan = false;
-#endif
+constexpr bool kAsan = tasp::kAddressSanitizer;
 
 TEST(IsolatedCall, ReturnsTheBytesTheWorkReturned) {
   // Bigger than a pipe's buffer, with every byte value: the parent must
@@ -94,15 +85,14 @@ TEST(IsolatedCall, AnEndlessLoopIsStoppedAtTheTimeLimit) {
 }
 
 TEST(IsolatedCall, AllocatingPastTheBoundIsOutOfMemory) {
+  const auto allocate256MiB = [] {
+    std::vector<std::string> hog;
+    for (int i = 0; i < 64; ++i) hog.emplace_back(std::size_t{4} << 20, 'x');
+    return std::to_string(hog.size());
+  };
   IsolationLimits limits;
   limits.memoryBytes = std::size_t{64} << 20;
-  const auto r = runIsolated(
-      [] {
-        std::vector<std::string> hog;
-        for (int i = 0; i < 64; ++i) hog.emplace_back(std::size_t{4} << 20, 'x');
-        return std::to_string(hog.size());
-      },
-      limits);
+  const auto r = runIsolated(allocate256MiB, limits);
   // AddressSanitizer's allocator does not throw std::bad_alloc when it
   // runs out: it reports and exits, which is a crash here; either way the
   // bound ended the copy.
@@ -110,13 +100,7 @@ TEST(IsolatedCall, AllocatingPastTheBoundIsOutOfMemory) {
   // The same work under a bound it fits in succeeds: the bound, not the
   // work, made the difference.
   limits.memoryBytes = std::size_t{4} << 30;
-  const auto ok = runIsolated(
-      [] {
-        std::vector<std::string> hog;
-        for (int i = 0; i < 64; ++i) hog.emplace_back(std::size_t{4} << 20, 'x');
-        return std::to_string(hog.size());
-      },
-      limits);
+  const auto ok = runIsolated(allocate256MiB, limits);
   EXPECT_EQ(ok.status, Status::Ok) << ok.error;
   EXPECT_EQ(ok.bytes, "64");
 }

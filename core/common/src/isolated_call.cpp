@@ -5,6 +5,7 @@
 // copy of the write end); it polls in short slices and checks whether the
 // child is still alive between them.
 #include "tasp/common/isolated_call.hpp"
+#include "tasp/common/sanitizers.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -34,21 +35,12 @@ namespace tasp {
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-
+// Writes everything, through send(MSG_NOSIGNAL) on a socket (a copy that
+// is gone gives EPIPE, never SIGPIPE) and write on a pipe.
 bool writeAll(int fd, const char* data, std::size_t size) {
   while (size > 0) {
-    const ssize_t n = ::write(fd, data, size);
+    ssize_t n = ::send(fd, data, size, MSG_NOSIGNAL);
+    if (n < 0 && errno == ENOTSOCK) n = ::write(fd, data, size);
     if (n < 0) {
       if (errno == EINTR) continue;
       return false;
@@ -272,19 +264,6 @@ IsolatedResult describe(Reply& r, const IsolationLimits& limits, double seconds)
   return result;
 }
 
-bool sendAllNoSignal(int fd, const char* data, std::size_t size) {
-  while (size > 0) {
-    const ssize_t n = ::send(fd, data, size, MSG_NOSIGNAL);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    data += n;
-    size -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
 bool readAll(int fd, char* data, std::size_t size) {
   while (size > 0) {
     const ssize_t n = ::read(fd, data, size);
@@ -428,9 +407,8 @@ IsolatedResult IsolatedWorker::call(const std::string& request, double seconds) 
   for (int round = 0; round < 2; ++round) {
     if (st.pid < 0 && !st.start(failed.error)) return failed;
     const std::uint64_t length = request.size();
-    const bool sent =
-        sendAllNoSignal(st.socket, reinterpret_cast<const char*>(&length), sizeof length) &&
-        sendAllNoSignal(st.socket, request.data(), request.size());
+    const bool sent = writeAll(st.socket, reinterpret_cast<const char*>(&length), sizeof length) &&
+                      writeAll(st.socket, request.data(), request.size());
     if (!sent) {
       st.stop();
       continue;

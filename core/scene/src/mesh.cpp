@@ -21,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <string_view>
 #include <system_error>
 
 #include "mesh_precheck.hpp"
@@ -77,7 +78,7 @@ std::string sniff(Format format, const std::string& text) {
 // text, then the conversion to one triangle soup with every index checked.
 // Returns the mesh, or the reason (without the "mesh 'path': " prefix) in
 // `error`.
-MeshLoadResult importChecked(Format format, const std::string& text, const MeshLimits& limits) {
+MeshLoadResult importChecked(Format format, std::string_view text, const MeshLimits& limits) {
   auto fail = [](const std::string& why) { return MeshLoadResult{nullptr, why}; };
   // The importer for the format is called directly, so no other assimp
   // importer can ever see the file (assimp's ReadFile would try every
@@ -213,7 +214,8 @@ IsolatedWorker& importWorker(std::size_t memoryBytes) {
           std::memcpy(&maxTriangles, request.data() + 1, sizeof maxTriangles);
           inChild.maxTriangles = maxTriangles;
           const auto format = static_cast<Format>(request[0]);
-          return encode(importChecked(format, request.substr(1 + sizeof maxTriangles), inChild));
+          return encode(importChecked(
+              format, std::string_view(request).substr(1 + sizeof maxTriangles), inChild));
         },
         limits);
   }
