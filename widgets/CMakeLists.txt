@@ -26,3 +26,6 @@ target_link_libraries(tasp_widgets
           ${OPENSCENEGRAPH_LIBRARIES})
 # No QT_NO_KEYWORDS: QScintilla's headers use `signals:` and `slots:`. Our
 # own code writes Q_SIGNALS / Q_SLOTS / Q_EMIT all the same.
+
+# The batch report's plots: a library of its own, linked by `tasp` too.
+add_subdirectory(report_plots)

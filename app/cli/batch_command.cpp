@@ -17,6 +17,9 @@
 #include "tasp/batch/run_record.hpp"
 #include "tasp/common/files.hpp"
 #include "tasp/project/trust.hpp"
+#ifdef TASP_HAVE_REPORT_PLOTS
+#include "tasp/report_plots/report_plots.hpp"
+#endif
 
 namespace tasp::cli {
 namespace {
@@ -148,19 +151,57 @@ int runBatchCollect(const std::string& out, const std::string& format) {
   return rf.errors.empty() ? kSuccess : kInputError;
 }
 
-int runBatchReport(const std::string& out, const std::string& htmlFile) {
-  const fs::path results = fs::path(out) / "results.jsonl";
+namespace {
+
+// The plots for `tasp batch report`: written into their folder, listed as
+// the page's figures (relative to the page). Without Qt Charts in the build
+// there are none, and the page says nothing of them.
+// Returns an exit code (kSuccess when written or not asked for).
+int writePlots(const BatchReportOptions& o, const std::vector<batch::RunRecord>& records,
+               std::vector<batch::ReportFigure>& figures) {
+  if (o.noPlots || (o.html.empty() && o.plots.empty())) return kSuccess;
+  const fs::path page = fs::absolute(o.html.empty() ? fs::path("report.html") : fs::path(o.html));
+  const fs::path folder = o.plots.empty() ? page.parent_path() : fs::absolute(o.plots);
+#ifdef TASP_HAVE_REPORT_PLOTS
+  const std::string stem = page.stem().string();
+  const report_plots::PlotFiles pf =
+      report_plots::writeReportPlots(records, folder.string(), stem.empty() ? "report" : stem);
+  if (!pf.error.empty()) {
+    std::cerr << "tasp batch report: error: " << pf.error << "\n";
+    return kOutputError;
+  }
+  for (const auto& f : pf.files) {
+    const fs::path rel = (folder / f.png).lexically_relative(page.parent_path());
+    figures.push_back({rel.generic_string(), f.caption});
+  }
+  return kSuccess;
+#else
+  (void)records;
+  (void)figures;
+  std::cerr << "tasp batch report: " << (o.plots.empty() ? "note" : "error")
+            << ": this tasp was built without the plots (Qt Charts; configure with "
+               "TASP_BUILD_STUDIO=ON)\n";
+  return o.plots.empty() ? kSuccess : kUsageError;
+#endif
+}
+
+}  // namespace
+
+int runBatchReport(const BatchReportOptions& o) {
+  const fs::path results = fs::path(o.out) / "results.jsonl";
   if (!fs::exists(results)) {
-    std::cerr << "tasp batch report: error: " << out << " holds no results.jsonl\n";
+    std::cerr << "tasp batch report: error: " << o.out << " holds no results.jsonl\n";
     return kInputError;
   }
   const batch::ResultsFile rf = batch::readResults(results.string());
   for (const auto& e : rf.errors) std::cerr << e << "\n";
   const auto rows = batch::reportRows(rf.records);
   std::cout << batch::reportText(rows);
-  if (!htmlFile.empty()) {
+  std::vector<batch::ReportFigure> figures;
+  if (const int code = writePlots(o, rf.records, figures); code != kSuccess) return code;
+  if (!o.html.empty()) {
     if (std::string why = writeFileAtomically(
-            htmlFile, batch::reportHtml(rows, rf.records, "tasp batch report: " + out));
+            o.html, batch::reportHtml(rows, rf.records, "tasp batch report: " + o.out, figures));
         !why.empty()) {
       std::cerr << "tasp batch report: error: " << why << "\n";
       return kOutputError;

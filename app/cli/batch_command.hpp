@@ -17,8 +17,14 @@ struct BatchRunOptions {
 int runBatchRun(const BatchRunOptions& o, const StopToken& stop);
 int runBatchStatus(const std::string& out);
 int runBatchCollect(const std::string& out, const std::string& format);
+struct BatchReportOptions {
+  std::string out;    // the batch's output folder
+  std::string html;   // the page to write ("" for none)
+  std::string plots;  // the plots' folder ("": next to the page, if any)
+  bool noPlots = false;
+};
 // The table per task x setting combination on stdout; with `html`, also
-// that page.
-int runBatchReport(const std::string& out, const std::string& html);
+// that page, with the plots (PNG and SVG) next to it or in `plots`.
+int runBatchReport(const BatchReportOptions& o);
 
 }  // namespace tasp::cli

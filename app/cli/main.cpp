@@ -366,13 +366,21 @@ int main(int argc, char** argv) {
   batchCollect->add_option("--format", collectFormat, "json (an array) or csv")
       ->check(CLI::IsMember({"json", "csv"}))
       ->capture_default_str();
-  std::string reportHtml;
+  BatchReportOptions reportOpts;
   auto* batchReport = batchCmd->add_subcommand(
       "report",
       "A batch's results per project and setting combination: runs, solved, median, "
       "IQR and p90 time, plan length, attempts, learned facts");
-  batchReport->add_option("out", batchOut, "The batch's output folder")->required();
-  batchReport->add_option("--html", reportHtml, "Also write the table as an HTML page here");
+  batchReport->add_option("out", reportOpts.out, "The batch's output folder")->required();
+  batchReport->add_option("--html", reportOpts.html,
+                          "Also write the table and the plots as an HTML page here (the plots "
+                          "as PNG and SVG files next to it)");
+  auto* plotsOpt = batchReport->add_option(
+      "--plots", reportOpts.plots,
+      "Write the plots (time distributions, solved within a time limit, time against plan "
+      "length) into this folder instead (with or without --html)");
+  batchReport->add_flag("--no-plots", reportOpts.noPlots, "Only the table, no plots")
+      ->excludes(plotsOpt);
 
   try {
     app.parse(argc, argv);
@@ -422,7 +430,7 @@ int main(int argc, char** argv) {
     if (*batchRun) return runBatchRun(bo, stop.token());
     if (*batchStatus) return runBatchStatus(batchOut);
     if (*batchCollect) return runBatchCollect(batchOut, collectFormat);
-    if (*batchReport) return runBatchReport(batchOut, reportHtml);
+    if (*batchReport) return runBatchReport(reportOpts);
     if (*motionCmd) {
       if (mo.goal.empty() == mo.pose.empty()) {
         std::cerr << "tasp: error: give exactly one of --goal and --pose\n";

@@ -1,6 +1,8 @@
 // See report.hpp.
 #include "tasp/batch/report.hpp"
 
+#include "tasp/batch/report_series.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,13 +10,6 @@
 
 namespace tasp::batch {
 namespace {
-
-std::string settingsText(const std::vector<Setting>& s) {
-  if (s.empty()) return "(project's)";
-  std::string out;
-  for (const auto& [k, v] : s) out += (out.empty() ? "" : " ") + k + "=" + v;
-  return out;
-}
 
 std::string fixed(double v, int digits) {
   char buf[64];
@@ -64,7 +59,7 @@ std::vector<ReportRow> reportRows(const std::vector<RunRecord>& records) {
   };
   std::map<std::pair<std::string, std::string>, Group> groups;
   for (const RunRecord& r : records) {
-    const std::string st = settingsText(r.settings);
+    const std::string st = settingsLabel(r.settings);
     Group& g = groups[{r.project, st}];
     if (g.row.runs == 0 || r.id < g.firstId) g.firstId = r.id;
     g.row.label = r.label;
@@ -74,7 +69,7 @@ std::vector<ReportRow> reportRows(const std::vector<RunRecord>& records) {
     g.attempts.push_back(static_cast<double>(r.attempts));
     if (r.status == RunStatus::Ok) {
       ++g.row.solved;
-      g.times.push_back(r.total ? *r.total : r.wallSeconds);
+      g.times.push_back(solveSeconds(r));
       if (r.planLength) g.lengths.push_back(static_cast<double>(*r.planLength));
     }
     std::vector<std::string> seen;  // a fact counts once per run
@@ -129,7 +124,7 @@ std::string reportText(const std::vector<ReportRow>& rows) {
 }
 
 std::string reportHtml(const std::vector<ReportRow>& rows, const std::vector<RunRecord>& records,
-                       const std::string& title) {
+                       const std::string& title, const std::vector<ReportFigure>& figures) {
   std::map<std::string, std::size_t> counts;
   for (const RunRecord& r : records) ++counts[toString(r.status)];
   std::string out =
@@ -154,7 +149,11 @@ std::string reportHtml(const std::vector<ReportRow>& rows, const std::vector<Run
            "</td><td class=n>" + solvedOnly(r.medianLength, 1) + "</td><td class=n>" +
            fixed(r.medianAttempts, 1) + "</td><td>" + html(learnedText(r)) + "</td></tr>\n";
   }
-  out += "</table>\n</body></html>\n";
+  out += "</table>\n";
+  for (const ReportFigure& f : figures)
+    out += "<figure><img src=\"" + html(f.file) + "\" alt=\"" + html(f.caption) +
+           "\"><figcaption>" + html(f.caption) + "</figcaption></figure>\n";
+  out += "</body></html>\n";
   return out;
 }
 

@@ -34,8 +34,14 @@ double quantile(std::vector<double> values, double q);
 
 // The rows as a fixed-width text table (one header line, one line a row).
 std::string reportText(const std::vector<ReportRow>& rows);
-// A self-contained HTML page holding the same table (and the status counts).
+// A picture the HTML page shows below the table: `file` as the page
+// refers to it (relative to the page), `caption` under it.
+struct ReportFigure {
+  std::string file, caption;
+};
+// An HTML page holding the same table (and the status counts), then the
+// figures in order. It refers to the figures' files and embeds nothing.
 std::string reportHtml(const std::vector<ReportRow>& rows, const std::vector<RunRecord>& records,
-                       const std::string& title);
+                       const std::string& title, const std::vector<ReportFigure>& figures = {});
 
 }  // namespace tasp::batch
