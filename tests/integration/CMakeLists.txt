@@ -137,6 +137,20 @@ target_compile_definitions(batch_cli_test PRIVATE TASP_CLI="$<TARGET_FILE:tasp>"
 add_dependencies(batch_cli_test tasp)
 gtest_discover_tests(batch_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# The batch report's plots (issue 19), where the build has them (the Qt
+# part, TASP_BUILD_STUDIO): `tasp batch report` without a display, and the
+# pictures' pixels where widgets/report_plots puts the data.
+if(TARGET tasp::report_plots)
+  add_executable(batch_report_test batch_report_test.cpp)
+  target_link_libraries(batch_report_test PRIVATE tasp_build_flags tasp::report_plots tasp::batch
+                        GTest::gtest)
+  target_compile_definitions(batch_report_test PRIVATE TASP_CLI="$<TARGET_FILE:tasp>"
+                                                       TASP_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
+  add_dependencies(batch_report_test tasp)
+  gtest_discover_tests(batch_report_test DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()
+
 # The skills' Cartesian chains through motion::cartesianPath (issue 20).
 add_executable(cartesian_skill_test cartesian_skill_test.cpp)
 target_link_libraries(cartesian_skill_test PRIVATE tasp_build_flags tasp::tamp tasp::project

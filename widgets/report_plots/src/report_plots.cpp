@@ -17,14 +17,20 @@ namespace {
 
 // The QApplication charts need, made for this call when the program has
 // none. The headless CLI has no display: the `offscreen` platform draws
-// without one; a platform the user names is kept.
+// without one; a platform the user names is kept where it can start.
 std::unique_ptr<QApplication> ensureApplication(std::string& error) {
   if (QCoreApplication::instance()) {
     if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
       error = "the report's plots need a QApplication, and this program made another kind";
     return nullptr;
   }
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  // Also when the named platform needs a display there is not (a batch
+  // job's environment inherited from a desktop session): Qt would abort.
+  const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
+  if (platform.isEmpty() ||
+      (platform.startsWith("xcb") && qEnvironmentVariableIsEmpty("DISPLAY")) ||
+      (platform.startsWith("wayland") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")))
+    qputenv("QT_QPA_PLATFORM", "offscreen");
   static int argc = 1;
   static char name[] = "tasp";
   static char* argv[] = {name, nullptr};
