@@ -87,6 +87,26 @@ foreach(dir IN LISTS module_dirs)
   endforeach()
 endforeach()
 
+# app/cli (`tasp`) is headless: no Qt header in its sources, and of
+# widgets/report_plots (the one Qt library it links, for `tasp batch
+# report`'s plots) only the Qt-free report_plots.hpp, so Qt starts in that
+# command alone.
+set(allowed_headers_cli_report_plots "tasp/report_plots/report_plots.hpp")
+file(GLOB cli_sources "${SOURCE_DIR}/app/cli/*.hpp" "${SOURCE_DIR}/app/cli/*.cpp")
+foreach(src IN LISTS cli_sources)
+  file(STRINGS "${src}" includes REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]")
+  file(RELATIVE_PATH rel "${SOURCE_DIR}" "${src}")
+  foreach(line IN LISTS includes)
+    string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*[<\"]([^>\"]+)[>\"].*$" "\\1" header "${line}")
+    if(header MATCHES "${forbidden_third_party_in_core}")
+      string(APPEND violations "${rel}: includes <${header}>: no Qt or OpenSceneGraph in app/cli\n")
+    elseif(header MATCHES "^tasp/(report_plots|widgets)/"
+           AND NOT header IN_LIST allowed_headers_cli_report_plots)
+      string(APPEND violations "${rel}: includes <${header}>: app/cli may include only tasp/report_plots/report_plots.hpp of the Qt libraries\n")
+    endif()
+  endforeach()
+endforeach()
+
 if(violations)
   message(FATAL_ERROR "Module dependency check failed:\n${violations}")
 endif()

@@ -26,3 +26,10 @@ add_test(NAME DependencyCheck.RejectsVerifierHeadersAndCallsOutsideItsAllowList
                  -P ${CMAKE_SOURCE_DIR}/cmake/CheckModuleDependencies.cmake)
 set_tests_properties(DependencyCheck.RejectsVerifierHeadersAndCallsOutsideItsAllowList PROPERTIES
   PASS_REGULAR_EXPRESSION "reuse.cpp: includes <tasp/skills/refine.hpp>: core/verify.*envelope.hpp.*reuse.cpp: `[^`]*bindArguments")
+# The headless CLI: no Qt header, and of the report's plots only the
+# Qt-free report_plots.hpp.
+add_test(NAME DependencyCheck.RejectsQtInTheCli
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}/tests/data/depcheck/bad
+                 -P ${CMAKE_SOURCE_DIR}/cmake/CheckModuleDependencies.cmake)
+set_tests_properties(DependencyCheck.RejectsQtInTheCli PROPERTIES
+  PASS_REGULAR_EXPRESSION "plots.cpp: includes <QImage>: no Qt or OpenSceneGraph in app/cli.*plots.cpp: includes <tasp/report_plots/report_charts.hpp>: app/cli.*may include only")
