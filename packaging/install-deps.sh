@@ -26,6 +26,9 @@ packages=(
   # OpenSceneGraph 3D view; Xvfb and Mesa for GUI tests without a display
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libgl-dev
   libqscintilla2-qt6-dev
+  # the batch report's plots (issue 19, widgets/report_plots): Qt Charts draws
+  # them, Qt SVG writes the SVG copies (QSvgGenerator)
+  qt6-charts-dev qt6-svg-dev
   libopenscenegraph-dev
   xvfb xauth libgl1-mesa-dri
   # packaging (issue 6, tests/packaging/run.sh): dpkg-shlibdeps computes the
