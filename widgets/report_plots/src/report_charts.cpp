@@ -87,7 +87,11 @@ std::unique_ptr<QChart> makeTimeDistributionChart(const std::vector<batch::RunRe
   auto* x = new QBarCategoryAxis;
   x->setTitleText("task");
   x->append(categories);
-  if (categories.size() > 6) x->setLabelsAngle(-40);
+  // Upright names would overlap; slanted ones reach past the axis at its
+  // ends, where Qt leaves them out.
+  if (categories.size() > 6) x->setLabelsAngle(-90);
+  // Whole task names: a turned label has the room below the axis.
+  x->setTruncateLabels(false);
   chart->addAxis(x, Qt::AlignBottom);
   QValueAxis* y = valueAxis(*chart, "time to solve (s)", 0, timeAxisEnd(series), Qt::AlignLeft);
 
