@@ -24,6 +24,7 @@
 #include "tasp/project/project.hpp"
 #include "tasp/scene/mesh.hpp"
 #include "tasp/skills/attempt.hpp"
+#include "tasp/skills/refine.hpp"
 #include "tasp/skills/refinement.hpp"
 #include "tasp/skills/skill_class.hpp"
 #include "tasp/tamp/tamp.hpp"
@@ -213,6 +214,69 @@ TEST(Generality, SpotInAGridOfRoomsLearnsOnlyTheDoorsInFrontOfTheBoard) {
       }
     }
   }
+}
+
+// Item 3, where it separates: the eraser on a table and doors Spot opens
+// with the eraser in its hand, so the shortest task plan (astar, the
+// default) picks first, opens the entry door and heads for the board from
+// the door it stands at. That door is the GoTo's own ?from, and open wide it
+// stands in front of the board. Every step whose GoTo failed with its own
+// ?from among the contacts, where that object lies in front of the board,
+// learns that this object blocks the target at that same step (the rule
+// before this wave left the action's arguments out of the candidates and
+// learned nothing there). Such a step must occur, or the test proves
+// nothing.
+TEST(Generality, TheDoorSpotStandsAtIsBlamedWhenItBlocksTheWayOut) {
+  int separating = 0;
+  for (const Grid g : {Grid{2, 1}, Grid{2, 2}}) {
+    for (const std::uint64_t seed : kSeeds) {
+      const std::string name = "table-" + std::to_string(g.columns) + "x" + std::to_string(g.rows) +
+                               "-" + std::to_string(seed);
+      SCOPED_TRACE(name);
+      tasp::testing::SpotRoomsSpec spec;
+      spec.columns = g.columns;
+      spec.rows = g.rows;
+      spec.seed = seed;
+      spec.boardBesideDoor = true;
+      spec.eraserOnTable = true;
+      spec.opensDoorsHoldingThings = true;
+      const auto fam = tasp::testing::writeSpotRooms(scratch(name), spec, kProjects);
+      auto lp = load(fam.project);
+      ASSERT_TRUE(lp.ok());
+      lp.project->planner.taskPlanner = "astar";
+      const auto robot = lp.scene->findRobot(lp.project->robot);
+      ASSERT_TRUE(robot);
+      const auto r = planWith(lp, seed);
+      ASSERT_EQ(r.status, tasp::tamp::PlanStatus::Solved) << r.reason;
+      ASSERT_TRUE(r.plan);
+      for (const auto& [obstacle, target] : learned(*r.plan))
+        EXPECT_TRUE(contains(fam.doorsBlockingBoard, obstacle))
+            << "learned (blocks " << obstacle << " " << target << ")";
+      for (const auto& a : r.log.attempts) {
+        if (a.explanation || a.attempt.success || !a.action.starts_with("(goto ")) continue;
+        const auto first = a.action.find(' ') + 1;
+        const std::string from = a.action.substr(first, a.action.find(' ', first) - first);
+        if (!contains(fam.doorsBlockingBoard, from)) continue;
+        const auto touched = tasp::skills::contactEntities(*lp.scene, *robot, a.attempt.contacts);
+        if (!contains(touched, from)) continue;
+        bool stepFailed = true;
+        for (const auto& b : r.log.attempts)
+          if (!b.explanation && b.attempt.success && b.taskPlan == a.taskPlan && b.step == a.step)
+            stepFailed = false;
+        if (!stepFailed) continue;
+        ++separating;
+        bool blamed = false;
+        for (const auto& l : r.log.learned)
+          blamed = blamed || (l.taskPlan == a.taskPlan && l.step == a.step &&
+                              l.fact.starts_with("(blocks " + from + " "));
+        EXPECT_TRUE(blamed) << a.action << " failed against " << from
+                            << ", the door it stands at, and nothing blames it there";
+      }
+      expectReasonsTraceToTheirReRuns(r.log);
+      expectVerified(lp, *r.plan);
+    }
+  }
+  EXPECT_GT(separating, 0) << "no GoTo failed leaving a door in front of the board";
 }
 
 // -------------------------------------------------------------- tabletop

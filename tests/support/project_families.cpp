@@ -370,6 +370,18 @@ SpotRooms writeSpotRooms(const fs::path& dir, const SpotRoomsSpec& spec,
   replaceOnce(project, "  time_limit: 60", "  time_limit: 300");
   // Pick from a table stands like Pick from the chest; keep the envelope.
   fs::create_directories(dir);
+  if (spec.opensDoorsHoldingThings) {
+    std::string domain = readText(spot / "domain.pddl");
+    replaceOnce(domain, "(opens-from ?d ?r) (hand-empty) (not (open ?d))",
+                "(opens-from ?d ?r) (not (open ?d))");
+    writeText(dir / "domain.pddl", domain);
+    replaceOnce(project, "domain: " + (spot / "domain.pddl").string(), "domain: domain.pddl");
+    replaceOnce(project,
+                "      base: {relative_to: ?d, x: [-1.3, -1.0], y: [-0.2, 0.2], facing: true, "
+                "yaw_tolerance: 0.2}\n      hand_empty: true\n",
+                "      base: {relative_to: ?d, x: [-1.3, -1.0], y: [-0.2, 0.2], facing: true, "
+                "yaw_tolerance: 0.2}\n");
+  }
   writeText(dir / "project.yaml", "# spot-rooms family (generated).\n" + project);
   writeText(dir / "problem.pddl", problem.str());
   writeText(dir / "scene.yaml", scene.str());

@@ -8,7 +8,8 @@
 //               that swing into either room; the board hangs either where
 //               the door into its room lies when open wide (so failure
 //               reasoning must learn that this door blocks the board) or on
-//               a far wall; the eraser in the chest's drawer or on a table.
+//               a far wall; the eraser in the chest's drawer or on a table;
+//               doors opened with the hand empty or holding the eraser.
 //   tabletop    a Franka Panda at a table: a target box anywhere across the
 //               table, obstacles in front of it (none, one, two in a row
 //               that only block together, or off to the side where they
@@ -29,7 +30,12 @@ struct SpotRoomsSpec {
   std::uint64_t seed = 1;       // which walls get doors, their swing, where things stand
   bool boardBesideDoor = true;  // the board where the goal room's entry door lies open
   bool eraserOnTable = false;   // the eraser on a table in the start room, not in the drawer
-  double extraDoors = 0.3;      // chance of a door in a wall the spanning tree left shut
+  // Spot opens doors with the eraser in its hand (a push with the body):
+  // the domain's and the envelope's hand-empty condition on open-door
+  // dropped, so a plan may pick first, open the door and head for the
+  // board from the door it stands at.
+  bool opensDoorsHoldingThings = false;
+  double extraDoors = 0.3;  // chance of a door in a wall the spanning tree left shut
 };
 
 struct SpotRooms {

@@ -770,6 +770,44 @@ TEST(ProjectDiagnostics, FurnitureJointAndLimits) {
   expectError(r, 14, 11, "a furniture change of skill `OpenDoor` has no `value`");
 }
 
+// One domain serves many problems: a problem with no object of the furniture
+// parameter's type never grounds the action, so its furniture change has
+// nothing to check (the spot-rooms family's eraser-on-table members have no
+// chest, yet share the domain's open-drawer).
+TEST(ProjectDiagnostics, FurnitureChangeOfAnActionNoObjectFitsIsNotAnError) {
+  MiniCopy dir;
+  dir.write("problem.pddl",
+            "(define (problem mini-no-door) (:domain mini)\n"
+            "  (:objects spot - robot table_front - location room_a - region\n"
+            "            e1 - item f1 - surface)\n"
+            "  (:init (at spot home) (hand-empty spot) (on e1 f1))\n"
+            "  (:goal (and (clean f1) (on e1 f1))))\n");
+  const std::string skill =
+      "skills:\n"
+      "  - name: OpenDoor\n"
+      "    action: open-door\n"
+      "    parameters: [?r, ?d]\n"
+      "    termination:\n"
+      "      furniture:\n"
+      "        - {furniture: ?d, joint: hinge, value: 1}\n";
+  LoadedProject r = dir.load(kHead + skill);
+  for (const Diagnostic& d : r.diagnostics.all())
+    EXPECT_EQ(d.message.find("no object that fits"), std::string::npos) << d.message;
+  // The same skill with a door in the problem is checked as before: a value
+  // outside the hinge's limits is still an error.
+  MiniCopy withDoor;
+  LoadedProject checked = withDoor.load(kHead +
+                                        "skills:\n"
+                                        "  - name: OpenDoor\n"
+                                        "    action: open-door\n"
+                                        "    parameters: [?r, ?d]\n"
+                                        "    termination:\n"
+                                        "      furniture:\n"
+                                        "        - {furniture: ?d, joint: hinge, value: 9}\n");
+  expectError(checked, 11, 48,
+              "value 9 of joint `hinge` of furniture `d1` is outside its limits [0, 2]");
+}
+
 TEST(ProjectDiagnostics, NavigationNeedsABaseEnvelopeAndAMobileRobot) {
   LoadedProject r = loadText(kHead +
                              "skills:\n"

@@ -560,7 +560,8 @@ class ProjectLoader {
     if (index >= action->params.size()) return;
     const std::vector<pddl::Name>& types = action->params[index].types;
     bool anyFurniture = false;
-    for (const std::string& object : objects_.objectsFitting(types)) {
+    const std::vector<std::string> fitting = objects_.objectsFitting(types);
+    for (const std::string& object : fitting) {
       auto idx = sc->findRobot(object);
       if (!idx) continue;
       const scene::RobotInstance& ri = sc->robots[static_cast<std::size_t>(*idx)];
@@ -583,7 +584,10 @@ class ProjectLoader {
                                       " is outside its limits [" + num(v.lower) + ", " +
                                       num(v.upper) + "]");
     }
-    if (!anyFurniture)
+    // No object fits at all: the action never grounds in this problem (one
+    // domain serves many), so there is nothing to check. Objects that fit
+    // but none articulated is the author's slip.
+    if (!anyFurniture && !fitting.empty())
       r_.error(furnitureValue.mark, "no object that fits parameter " + tasp::quoted(c.furniture) +
                                         " (type " + pddl::typeListText(types) + ") of action " +
                                         tasp::quoted(action->name.text) +
