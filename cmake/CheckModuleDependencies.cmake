@@ -88,7 +88,7 @@ foreach(dir IN LISTS module_dirs)
 endforeach()
 
 # app/cli (`tasp`) is headless: no Qt header in its sources, and of
-# widgets/report_plots (the one Qt library it links, for `tasp batch
+# widgets/report_plots (the Qt library it loads as a module for `tasp batch
 # report`'s plots) only the Qt-free report_plots.hpp, so Qt starts in that
 # command alone.
 set(allowed_headers_cli_report_plots "tasp/report_plots/report_plots.hpp")

@@ -9,10 +9,20 @@ target_link_libraries(tasp PRIVATE tasp_build_flags tasp::pddl tasp::validate ta
                       nlohmann_json::nlohmann_json)
 # The batch report's plots (Qt Charts) come with the Qt part of the build
 # (TASP_BUILD_STUDIO); without it `tasp batch report` writes the tables only.
-# Qt starts only inside `tasp batch report` (widgets/report_plots).
-if(TARGET tasp::report_plots)
-  target_link_libraries(tasp PRIVATE tasp::report_plots)
-  target_compile_definitions(tasp PRIVATE TASP_HAVE_REPORT_PLOTS)
+# `tasp` links no Qt: it loads the plots module (dlopen) in `tasp batch
+# report` alone, from <bindir>/../<libdir>/tasp, in the build tree as
+# installed (the module is built where that path points from app/cli).
+if(TARGET tasp_report_plots_module)
+  file(RELATIVE_PATH plots_dir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/tasp)
+  set_target_properties(tasp_report_plots_module PROPERTIES
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${plots_dir})
+  target_compile_definitions(tasp PRIVATE TASP_HAVE_REPORT_PLOTS
+    TASP_REPORT_PLOTS_MODULE="${plots_dir}/$<TARGET_FILE_NAME:tasp_report_plots_module>")
+  target_include_directories(tasp PRIVATE ${CMAKE_SOURCE_DIR}/widgets/report_plots/include)
+  target_link_libraries(tasp PRIVATE ${CMAKE_DL_LIBS})
+  add_dependencies(tasp tasp_report_plots_module)
+  install(TARGETS tasp_report_plots_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/tasp
+          COMPONENT runtime)
 endif()
 # tasp_version.hpp: version and git revision for --version.
 target_include_directories(tasp PRIVATE ${TASP_GENERATED_DIR})

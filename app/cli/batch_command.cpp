@@ -18,6 +18,8 @@
 #include "tasp/common/files.hpp"
 #include "tasp/project/trust.hpp"
 #ifdef TASP_HAVE_REPORT_PLOTS
+#include <dlfcn.h>
+
 #include "tasp/report_plots/report_plots.hpp"
 #endif
 
@@ -153,6 +155,30 @@ int runBatchCollect(const std::string& out, const std::string& format) {
 
 namespace {
 
+#ifdef TASP_HAVE_REPORT_PLOTS
+// writeReportPlots from the plots module beside this program
+// (TASP_REPORT_PLOTS_MODULE, relative to its folder: app/cli/CMakeLists.txt),
+// or null with `error` set. Loaded once, never unloaded (Qt stays up).
+report_plots::WriteReportPlots loadReportPlots(std::string& error) {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path module = (self.parent_path() / TASP_REPORT_PLOTS_MODULE).lexically_normal();
+  void* handle = ::dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* why = ::dlerror();
+    error = "cannot load the plots (" + module.string() + "): " + (why ? why : "unknown error");
+    return nullptr;
+  }
+  using Entry = report_plots::WriteReportPlots (*)();
+  auto entry = reinterpret_cast<Entry>(::dlsym(handle, report_plots::kReportPlotsEntry));
+  if (!entry) {
+    error = module.string() + " holds no " + report_plots::kReportPlotsEntry;
+    return nullptr;
+  }
+  return entry();
+}
+#endif
+
 // The plots for `tasp batch report`: written into their folder, listed as
 // the page's figures (relative to the page). Without Qt Charts in the build
 // there are none, and the page says nothing of them.
@@ -164,8 +190,14 @@ int writePlots(const BatchReportOptions& o, const std::vector<batch::RunRecord>&
   const fs::path folder = o.plots.empty() ? page.parent_path() : fs::absolute(o.plots);
 #ifdef TASP_HAVE_REPORT_PLOTS
   const std::string stem = page.stem().string();
+  std::string loadError;
+  const report_plots::WriteReportPlots write = loadReportPlots(loadError);
+  if (!write) {
+    std::cerr << "tasp batch report: error: " << loadError << "\n";
+    return kInternalError;
+  }
   const report_plots::PlotFiles pf =
-      report_plots::writeReportPlots(records, folder.string(), stem.empty() ? "report" : stem);
+      write(records, folder.string(), stem.empty() ? "report" : stem, 900, 600);
   if (!pf.error.empty()) {
     std::cerr << "tasp batch report: error: " << pf.error << "\n";
     return kOutputError;
