@@ -131,6 +131,16 @@ echo "tasp.1: every command, option and exit code of tasp --help is documented"
 cat "$scratch/plan.err"
 plan_line=$(grep '^tasp plan: solved' "$scratch/plan.err" | head -1 | sed 's/ (.*//')
 test -s "$scratch/plan/plan.json"
+# The batch report's plots: the module installed beside tasp
+# (usr/lib/<triplet>/tasp/tasp-report-plots.so), loaded without a display.
+ls "$dest"/usr/lib/*/tasp/tasp-report-plots.so > /dev/null
+mkdir -p "$scratch/report"
+env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM "$dest/usr/bin/tasp" batch report \
+  tests/data/batch/fixed --html "$scratch/report/r.html" > /dev/null
+for f in r-times.png r-success.png r-length.png r-length.svg; do
+  test -s "$scratch/report/$f" || { echo "packaging: the installed tasp wrote no $f" >&2; exit 1; }
+done
+report_line="installed tasp batch report: 3 plots"
 
 # --- the installed studio -------------------------------------------------------
 step "installed tasp-studio"
@@ -162,4 +172,4 @@ cmake --build "$consumer" -j "$jobs"
 consumer_line=$(tail -1 "$scratch/consumer.out")
 
 echo "packaging: $(basename "$studio_deb") + $(basename "$dev_deb"); $lintian_summary;" \
-     "installed ${plan_line:-tasp plan: ?}; $consumer_line; $(($(date +%s) - start)) s"
+     "installed ${plan_line:-tasp plan: ?}; $report_line; $consumer_line; $(($(date +%s) - start)) s"
