@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "exit_codes.hpp"
@@ -264,8 +265,12 @@ int runPlan(const PlanCommandOptions& o, const StopToken& stop) {
   const std::string timing = seconds(t.total) + " (task planning " + seconds(t.taskPlanning) +
                              ", refinement " + seconds(t.refinement) + ", explanation " +
                              seconds(t.explanation) + ")";
+  // Each fact once, though branches of the refinement graph may learn it
+  // again (the log keeps every learning).
   std::string learned;
-  for (const auto& l : r.log.learned) learned += " " + l.fact;
+  std::set<std::string> said;
+  for (const auto& l : r.log.learned)
+    if (said.insert(l.fact).second) learned += " " + l.fact;
   if (!r.plan) {
     std::cerr << "tasp plan: " << tamp::toString(r.status) << ": " << r.reason << "\n"
               << "tasp plan: " << r.log.taskPlans.size() << " task plans, " << r.log.attempts.size()

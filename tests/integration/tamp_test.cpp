@@ -156,7 +156,11 @@ TEST(SpotEraseBoard, CancelledRunEndsPromptlyWithItsPartialLog) {
 
 // Anytime: the first plan is the paper's 14 actions; the second pass starts
 // knowing (blocks d1 b1), picks the eraser before it goes through the door
-// and saves a GoTo; a third pass finds nothing shorter and ends the run.
+// and saves a GoTo. A pass that knows the fact from the start and finds
+// nothing shorter proves nothing: the door is closed at the start, where
+// the fact does not hold, so that search ruled out plans the problem
+// allows (item 6). The run searches again without it, and claims a proof
+// only from a search from the start that assumed nothing.
 TEST(SpotEraseBoard, AnytimeImprovesOnThePapersPlanAndEndsWithTheBest) {
   tasp::tamp::PlanOptions o = options();
   o.anytime = true;
@@ -174,11 +178,29 @@ TEST(SpotEraseBoard, AnytimeImprovesOnThePapersPlanAndEndsWithTheBest) {
   EXPECT_LT(r.plan->actions.size(), 14u);
   ASSERT_EQ(reported.size(), r.log.improvements.size());
   EXPECT_EQ(reported.back(), r.plan->actions.size());
-  // It ended because no shorter task plan exists, not on the clock: a
-  // bounded search from the initial state ran out of states, a proof.
-  // ("actions): proof: ", as "no proof: unsolvable" also contains the words.)
-  EXPECT_NE(r.log.anytimeEnd.find("actions): proof: unsolvable"), std::string::npos)
-      << r.log.anytimeEnd;
+  // The pass that knew (blocks d1 b1) from the start and found nothing is
+  // followed by a pass from the start that does not assume it.
+  int assumedPass = 0, freePass = 0;
+  for (const auto& tp : r.log.taskPlans) {
+    if (tp.fromStep != 0) continue;
+    const bool assumes = std::find(tp.addedFacts.begin(), tp.addedFacts.end(), "(blocks d1 b1)") !=
+                         tp.addedFacts.end();
+    if (assumes && tp.outcome == "unsolvable" && !assumedPass) assumedPass = tp.pass;
+    if (!assumes && assumedPass && tp.pass > assumedPass) freePass = tp.pass;
+  }
+  EXPECT_GT(assumedPass, 1) << "no pass knew the fact from the start and found nothing";
+  EXPECT_GT(freePass, assumedPass) << "the search was not made again without the fact";
+  // A proof is claimed only when the last search, from the start, assumed
+  // nothing that does not hold there. ("actions): proof: ", as "no proof:"
+  // also contains the word.)
+  ASSERT_FALSE(r.log.taskPlans.empty());
+  const auto& last = r.log.taskPlans.back();
+  if (r.log.anytimeEnd.find("actions): proof: ") != std::string::npos) {
+    EXPECT_EQ(last.fromStep, 0) << r.log.anytimeEnd;
+    EXPECT_TRUE(last.addedFacts.empty()) << r.log.anytimeEnd;
+  } else {
+    EXPECT_NE(r.log.anytimeEnd.find("actions): no proof: "), std::string::npos) << r.log.anytimeEnd;
+  }
   // The better plan is a real one: the verifier replays it on the problem
   // as written (without the carried fact) and every motion is collision-free.
   const auto check = tasp::test::verifyAsWritten("spot-erase-board", spot(), *r.plan);

@@ -39,6 +39,7 @@ class NavigationSkill final : public SkillClass {
   }
 
   bool baseHoldsAtStart() const override { return false; }
+  bool endsForTheNextAction() const override { return true; }
 
   std::string obstructionTarget(const SkillSpec& spec) const override {
     if (!spec.obstructionTarget.empty()) return spec.obstructionTarget;

@@ -103,6 +103,8 @@ class Loop {
     PlanStatus status = PlanStatus::Failed;
     std::string reason;
     std::optional<RefinedPlan> plan;
+    // Each learned fact of the plan with the world it was learned in.
+    std::vector<std::pair<std::string, scene::SceneState>> learnedIn;
   };
   Pass runPass(std::optional<int> lengthBound);
   RefinedPlan assemble(std::vector<RefinedAction> actions, std::vector<std::string> learned) const;
@@ -117,6 +119,12 @@ class Loop {
   std::vector<Node> backtrackPoints(const Node& failed, const std::string& why,
                                     const std::vector<std::string>& blamed,
                                     bool resampleSteps) const;
+  // Drops the prefix's last actions whose end was drawn for the action
+  // after them (SkillClass::endsForTheNextAction: the GoTo into the next
+  // skill's envelope) before the rest is replanned: the suffix may start
+  // with another action. Facts learned after them move back with the
+  // node's end (a GoTo moves only the robot, so they still hold there).
+  void endBeforeApproach(Node& n) const;
 
   // refine_task_plan.cpp
   RefineOutcome refineTaskPlan(const TaskPlanOutcome& tp, int globalOffset,
@@ -160,6 +168,12 @@ class Loop {
   // fact that does not hold yet can then only make a task plan more
   // cautious, never invalid.
   std::vector<std::string> carried_;
+  std::map<std::string, scene::SceneState> carriedWorld_;  // where each was learned
+  // Carried facts that do not hold in the start world: their obstacle or
+  // target stands elsewhere than where the fact was learned (the open door,
+  // closed at the start). A task search that knows them is more cautious
+  // than the problem, so its "no plan" proves nothing (item 6).
+  std::vector<std::string> assumedAtRoot_;
   RefinementLog log_;
   std::vector<std::string> learnedAll_;  // every fact learned in this pass
 };

@@ -55,7 +55,11 @@ RefinedPlan Loop::assemble(std::vector<RefinedAction> actions,
   plan.robot = robot_;
   plan.seed = seed_;
   plan.resolution = project_.planner.resolution;
-  plan.learnedFacts = std::move(learned);
+  // A fact learned again on another branch of the refinement graph is one
+  // fact of the plan.
+  for (std::string& f : learned)
+    if (std::find(plan.learnedFacts.begin(), plan.learnedFacts.end(), f) == plan.learnedFacts.end())
+      plan.learnedFacts.push_back(std::move(f));
   plan.actions = std::move(actions);
   double t = 0;
   for (RefinedAction& a : plan.actions) {
@@ -103,9 +107,11 @@ PlanResult Loop::run() {
                {{"pass", pass_}, {"actions", static_cast<double>(n)}});
       if (options_.onPlan) options_.onPlan(*p.plan);
       if (obstruction_.onlyForbids)
-        for (const std::string& f : p.plan->learnedFacts)
-          if (std::find(carried_.begin(), carried_.end(), f) == carried_.end())
+        for (const auto& [f, world] : p.learnedIn)
+          if (std::find(carried_.begin(), carried_.end(), f) == carried_.end()) {
             carried_.push_back(f);
+            carriedWorld_.emplace(f, world);
+          }
       result.plan = std::move(p.plan);
       if (!anytime_) return finish(PlanStatus::Solved, "");
       bound = static_cast<int>(n);
@@ -116,8 +122,24 @@ PlanResult Loop::run() {
     // Only a bounded task search from the initial state that ran out of
     // states proves that no shorter plan exists (with the facts known); a
     // kept prefix, a refinement failure or a limit proves nothing.
-    const bool proof = p.status == PlanStatus::Unsolvable && !log_.taskPlans.empty() &&
-                       log_.taskPlans.back().fromStep == 0;
+    const bool exhausted = p.status == PlanStatus::Unsolvable && !log_.taskPlans.empty() &&
+                           log_.taskPlans.back().fromStep == 0;
+    // Exhausted only because it assumed carried facts that do not hold at
+    // the start: search again without them, which is the search the proof
+    // is about (a door open where the fact was learned, closed at the start,
+    // would otherwise rule out every way that never opens it).
+    if (exhausted && !assumedAtRoot_.empty()) {
+      progress("tamp.anytime-retry",
+               "pass " + std::to_string(pass_) + " (fewer than " + std::to_string(*bound) +
+                   " actions) found none knowing " + joined(assumedAtRoot_) +
+                   ", which do not hold at the start: searching again without them");
+      for (const std::string& f : assumedAtRoot_) {
+        carried_.erase(std::remove(carried_.begin(), carried_.end(), f), carried_.end());
+        carriedWorld_.erase(f);
+      }
+      continue;
+    }
+    const bool proof = exhausted;
     log_.anytimeEnd = "pass " + std::to_string(pass_) + " (fewer than " + std::to_string(*bound) +
                       " actions): " + (proof ? "proof: " : "no proof: ") + toString(p.status) +
                       ": " + p.reason;
@@ -184,7 +206,8 @@ std::vector<Loop::Node> Loop::backtrackPoints(const Node& failed, const std::str
       n.learnedAt[f] = j;
     }
     n.justLearned = carry;
-    n.why = "backtracked to step " + std::to_string(j + 1) + " (" + why + ")" +
+    endBeforeApproach(n);
+    n.why = "backtracked to step " + std::to_string(n.prefix.size() + 1) + " (" + why + ")" +
             (carry.empty() ? std::string() : ", knowing " + joined(carry)) +
             (resample ? ", " + stepJ.text() + " from sample " + std::to_string(nextSample + 1)
                       : std::string()) +
@@ -194,6 +217,23 @@ std::vector<Loop::Node> Loop::backtrackPoints(const Node& failed, const std::str
     out.push_back(std::move(n));
   }
   return out;
+}
+
+void Loop::endBeforeApproach(Node& n) const {
+  while (!n.prefix.empty()) {
+    const skills::SkillSpec* spec = project_.findSkillForAction(n.prefix.back().action);
+    if (!spec || !skills::skillClassOf(*spec).endsForTheNextAction()) return;
+    n.prefix.pop_back();
+    const AtomSet dropped = n.states.back();
+    n.states.pop_back();
+    n.worlds.pop_back();
+    const int last = static_cast<int>(n.states.size()) - 1;
+    for (auto& [fact, at] : n.learnedAt)
+      if (at > last) {
+        at = last;
+        if (dropped.count(fact)) n.states.back().insert(fact);
+      }
+  }
 }
 
 Loop::Pass Loop::runPass(std::optional<int> lengthBound) {
@@ -206,13 +246,20 @@ Loop::Pass Loop::runPass(std::optional<int> lengthBound) {
     abstract.insert(options_.startState->begin(), options_.startState->end());
   else
     abstract = initialState(problem_);
+  root.worlds = {options_.startWorld.value_or(scene::SceneState(lp_.scene))};
+  assumedAtRoot_.clear();
   for (const std::string& f : carried_) {
     abstract.insert(f);
     root.learned.push_back(f);
     root.learnedAt[f] = 0;
+    const auto g = parseGroundStep(f);
+    const auto w = carriedWorld_.find(f);
+    const bool holds = g && g->args.size() == 2 && w != carriedWorld_.end() &&
+                       entityUnchanged(root.worlds.front(), w->second, g->args[0]) &&
+                       entityUnchanged(root.worlds.front(), w->second, g->args[1]);
+    if (!holds) assumedAtRoot_.push_back(f);
   }
   root.states = {abstract};
-  root.worlds = {options_.startWorld.value_or(scene::SceneState(lp_.scene))};
   root.justLearned = carried_;
   // The graph's open nodes, the most recent first (depth first: a learned
   // fact is followed before the alternatives it came from).
@@ -332,7 +379,13 @@ Loop::Pass Loop::runPass(std::optional<int> lengthBound) {
         std::vector<RefinedAction> actions = std::move(node.prefix);
         for (auto& a : ro.actions) actions.push_back(std::move(a));
         progress("tamp.solved", "refined plan with " + std::to_string(actions.size()) + " actions");
-        return Pass{PlanStatus::Solved, "", assemble(std::move(actions), node.learned)};
+        Pass done{PlanStatus::Solved, "", assemble(std::move(actions), node.learned), {}};
+        for (const std::string& f : node.learned) {
+          const auto at =
+              static_cast<std::size_t>(node.learnedAt.count(f) ? node.learnedAt.at(f) : 0);
+          if (at < node.worlds.size()) done.learnedIn.emplace_back(f, node.worlds[at]);
+        }
+        return done;
       }
       case RefineOutcome::Kind::Learned: {
         const int k = ro.learn.step;
@@ -359,6 +412,7 @@ Loop::Pass Loop::runPass(std::optional<int> lengthBound) {
           child.learnedAt[f] = at;
         }
         child.justLearned = ro.learn.facts;
+        endBeforeApproach(child);
         child.why =
             "after learning " + joined(ro.learn.facts) + " at step " + std::to_string(at + 1);
         open.push_back(std::move(child));

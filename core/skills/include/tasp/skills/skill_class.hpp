@@ -62,6 +62,11 @@ class SkillClass {
   // checks (base envelope when baseHoldsAtStart, holding, hand empty) have
   // passed: r.succeed(segments, world after) or a failure.
   virtual RefineOutcome refine(Refinement& r, const scene::SceneState& before) const = 0;
+  // Whether where the skill ends may be chosen for the next action (a GoTo
+  // ends in the next skill's initiation envelope: RefineRequest::nextBase).
+  // A refined prefix never ends with such an action when the action after
+  // it is replanned: its end was drawn for an action that may not follow.
+  [[nodiscard]] virtual bool endsForTheNextAction() const { return false; }
   // The parameter failure reasoning blames obstructions on,
   // `(blocks ?obstacle <target>)`: the spec's obstruction_target, else the
   // class's choice (default: the initiation base envelope's relative_to,
