@@ -279,6 +279,55 @@ TEST(Generality, TheDoorSpotStandsAtIsBlamedWhenItBlocksTheWayOut) {
   EXPECT_GT(separating, 0) << "no GoTo failed leaving a door in front of the board";
 }
 
+// Anytime on the same members (item 6 and backtracking). Every plan it
+// reports verifies: a backtracked branch must not keep a GoTo whose end was
+// drawn for a skill that no longer follows it. And "no plan of fewer than
+// n actions" is claimed only from a search from the start that assumed no
+// learned fact that does not hold there: the entry door is closed at the
+// start, so knowing that it blocks the board rules out the ways through
+// other doors that never open it.
+TEST(Generality, AnytimeOnlyProvesWhatItSearchedAndEveryPlanVerifies) {
+  for (const std::uint64_t seed : kSeeds) {
+    const std::string name = "anytime-2x2-" + std::to_string(seed);
+    SCOPED_TRACE(name);
+    tasp::testing::SpotRoomsSpec spec;
+    spec.columns = 2;
+    spec.rows = 2;
+    spec.seed = seed;
+    spec.eraserOnTable = true;
+    spec.opensDoorsHoldingThings = true;
+    spec.emptyChest = true;
+    const auto fam = tasp::testing::writeSpotRooms(scratch(name), spec, kProjects);
+    auto lp = load(fam.project);
+    ASSERT_TRUE(lp.ok());
+    lp.project->planner.taskPlanner = "astar";
+    tasp::tamp::PlanOptions o;
+    o.seed = seed;
+    o.anytime = true;
+#if TASP_SANITIZED
+    o.timeLimit = 1800;
+#endif
+    std::vector<tasp::tamp::RefinedPlan> reported;
+    o.onPlan = [&](const tasp::tamp::RefinedPlan& p) { reported.push_back(p); };
+    const auto r = tasp::tamp::plan(lp, o);
+    ASSERT_EQ(r.status, tasp::tamp::PlanStatus::Solved) << r.reason;
+    ASSERT_FALSE(reported.empty());
+    for (const auto& p : reported) {
+      SCOPED_TRACE(std::to_string(p.actions.size()) + " actions");
+      expectVerified(lp, p);
+    }
+    ASSERT_FALSE(r.log.taskPlans.empty());
+    const auto& last = r.log.taskPlans.back();
+    if (r.log.anytimeEnd.find("actions): proof: ") != std::string::npos) {
+      EXPECT_EQ(last.fromStep, 0) << r.log.anytimeEnd;
+      for (const std::string& f : last.addedFacts)
+        for (const std::string& d : fam.doors)
+          EXPECT_EQ(f.find("(blocks " + d + " "), std::string::npos)
+              << r.log.anytimeEnd << ": assumed " << f << " with every door closed";
+    }
+  }
+}
+
 // -------------------------------------------------------------- tabletop
 
 // A Panda at a table, a target anywhere across it. What is learned names

@@ -292,6 +292,8 @@ SpotRooms writeSpotRooms(const fs::path& dir, const SpotRoomsSpec& spec,
   // The start room: dock, and the chest with the eraser in its top drawer
   // (or a table with the eraser on it).
   const Pose2 chest{0.75, L - 1.5, 0};
+  const bool hasChest = !spec.eraserOnTable || spec.emptyChest;
+  const Pose2 chestAt = spec.eraserOnTable ? Pose2{0.75, 0.8, 0} : chest;
   if (spec.eraserOnTable) {
     objects << box("t0", chest.x, chest.y, 0.36, 0, 0.5, 0.5, 0.72);
     objects << "  - name: e1\n    pose: {xyz: [" << num(chest.x + 0.1) << ", " << num(chest.y)
@@ -330,11 +332,11 @@ SpotRooms writeSpotRooms(const fs::path& dir, const SpotRoomsSpec& spec,
           << "    base: {xyz: [" << num(d.frame.x) << ", " << num(d.frame.y) << ", 0], rpy: [0, 0, "
           << num(d.frame.yaw) << "]}\n"
           << "    joints: {hinge: 0.0}\n";
-  if (!spec.eraserOnTable)
+  if (hasChest)
     scene << "  - name: c1\n"
           << "    urdf: "
           << (models / "furniture" / "drawer_cabinet" / "drawer_cabinet.urdf").string()
-          << "\n    base: {xyz: [" << num(chest.x) << ", " << num(chest.y) << ", 0]}\n";
+          << "\n    base: {xyz: [" << num(chestAt.x) << ", " << num(chestAt.y) << ", 0]}\n";
   scene << "objects:\n" << objects.str() << "locations:\n  dock: {xyz: [2.0, 1.2, 0]}\nregions:\n";
   for (int r = 0; r < n; ++r)
     scene << "  " << roomName(r) << ": {min: [" << num((r % C) * L) << ", " << num((r / C) * L)
@@ -343,13 +345,15 @@ SpotRooms writeSpotRooms(const fs::path& dir, const SpotRoomsSpec& spec,
   std::ostringstream problem;
   problem << "; spot-rooms family: " << C << " x " << R << " rooms, seed " << spec.seed << ".\n"
           << "(define (problem spot-rooms)\n  (:domain spot-erase)\n  (:objects dock - dock "
-          << (spec.eraserOnTable ? "t0 - surface" : "c1 - chest");
+          << (spec.eraserOnTable ? "t0 - surface" : "c1 - chest")
+          << (spec.eraserOnTable && hasChest ? " c1 - chest" : "");
   for (const Door& d : doors) problem << " " << d.name;
   problem << " - door f1 - surface b1 - board e1 - eraser";
   for (int r = 0; r < n; ++r) problem << " " << roomName(r);
   problem << " - room)\n  (:init (at dock) (robot-in r0_0) (hand-empty) (in-room dock r0_0)\n"
           << "         (in-room " << (spec.eraserOnTable ? "t0" : "c1") << " r0_0) "
-          << (spec.eraserOnTable ? "(on e1 t0)" : "(in e1 c1)") << "\n";
+          << (spec.eraserOnTable ? "(on e1 t0)" : "(in e1 c1)")
+          << (spec.eraserOnTable && hasChest ? " (in-room c1 r0_0)" : "") << "\n";
   for (const Door& d : doors) {
     const std::string a = roomName(d.roomA), b = roomName(d.roomB);
     const std::string into = roomName(d.swingInto);

@@ -35,6 +35,9 @@ struct SpotRoomsSpec {
   // dropped, so a plan may pick first, open the door and head for the
   // board from the door it stands at.
   bool opensDoorsHoldingThings = false;
+  // With the eraser on a table: the chest stands in the start room all the
+  // same, its drawer empty (furniture the routes pass).
+  bool emptyChest = false;
   double extraDoors = 0.3;  // chance of a door in a wall the spanning tree left shut
 };
 

@@ -2,7 +2,7 @@
 // into a folder, for looking at it, planning it by hand or in the studio:
 //   project_family_gen spot-rooms DIR [--columns C] [--rows R] [--seed S]
 //                      [--board-far] [--eraser-on-table]
-//                      [--open-doors-holding]
+//                      [--open-doors-holding] [--empty-chest]
 //   project_family_gen tabletop DIR [--seed S] [--obstacles none|one|two|aside]
 #include <cstdio>
 #include <cstdlib>
@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
       rooms.eraserOnTable = true;
     else if (a == "--open-doors-holding")
       rooms.opensDoorsHoldingThings = true;
+    else if (a == "--empty-chest")
+      rooms.emptyChest = true;
     else if (a == "--obstacles") {
       const std::string v = value();
       table.obstacles = v == "none"    ? Obstacles::None
