@@ -22,6 +22,7 @@ target_include_directories(tasp_widgets SYSTEM PRIVATE ${OPENSCENEGRAPH_INCLUDE_
                            ${QSCINTILLA_INCLUDE_DIR})
 target_link_libraries(tasp_widgets
   PUBLIC Qt6::Widgets Qt6::OpenGLWidgets tasp::tamp tasp::verify tasp::project tasp::pddl tasp::scene
+         tasp::batch
   PRIVATE tasp_build_flags Qt6::OpenGL Qt6::PrintSupport ${QSCINTILLA_LIBRARY}
           ${OPENSCENEGRAPH_LIBRARIES})
 # No QT_NO_KEYWORDS: QScintilla's headers use `signals:` and `slots:`. Our

@@ -54,6 +54,7 @@
 #include "tasp/skills/envelope_geometry.hpp"
 #include "tasp/symbolic/search.hpp"
 #include "tasp/tamp/playback.hpp"
+#include "tasp/widgets/batch_panel.hpp"
 #include "tasp/widgets/envelope_panel.hpp"
 #include "tasp/widgets/pddl_editor.hpp"
 #include "tasp/widgets/plan_panels.hpp"
@@ -297,6 +298,7 @@ void MainWindow::buildPanels() {
        {dView, dProject, dSettings, dEditors, dInspector, dTimeline, dRefine, dProblems, dLog})
     panelsMenu_->addAction(d->toggleViewAction());
   buildAuthoring();
+  buildBatch();
 
   statusRun_ = new QLabel(tr("Ready"), this);
   statusBar()->addPermanentWidget(statusRun_, 1);
@@ -309,6 +311,16 @@ void MainWindow::buildActions() {
       ->setObjectName("newProjectFromRobot");
   file->addAction(tr("&Open..."), QKeySequence::Open, this, &MainWindow::openDialog);
   recentMenu_ = file->addMenu(tr("Open &Recent"));
+  file->addAction(tr("Open &Batch Results..."), this, [this] {
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("Open Batch Results"), batchPanel_->folder());
+    if (dir.isEmpty()) return;
+    if (auto* d = findChild<QDockWidget*>("dock.batch")) {
+      d->show();
+      d->raise();
+    }
+    batchPanel_->openResults(dir);
+  });
   file->addSeparator();
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { saveCurrent(); });
   file->addAction(tr("Save &As..."), QKeySequence::SaveAs, this, [this] { saveCurrentAs(); });
@@ -368,6 +380,16 @@ void MainWindow::buildActions() {
   cancelAction_ = runMenu->addAction(tr("&Cancel"), QKeySequence(Qt::SHIFT | Qt::Key_F5), this,
                                      &MainWindow::cancelRun);
   cancelAction_->setEnabled(false);
+  runMenu->addAction(tr("Run &Batch..."), this, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Run Batch"), QString(),
+                                                   tr("Batch files (*.yaml *.yml)"));
+    if (f.isEmpty()) return;
+    if (auto* d = findChild<QDockWidget*>("dock.batch")) {
+      d->show();
+      d->raise();
+    }
+    batchPanel_->runBatch(f);
+  });
   runMenu->addAction(tr("Re-run &Last"), this, [this] {
     if (runner_->last()) runner_->rerun(runner_->last()->record);
   });
@@ -1424,6 +1446,71 @@ void MainWindow::showAttempt(int index) {
       }
   }
   attemptDetails_->setHtml(html);
+}
+
+// ----------------------------------------------------------------- batch
+
+void MainWindow::buildBatch() {
+  batchPanel_ = new widgets::BatchPanel(this);
+  auto* dBatch = dock(tr("Batch"), "dock.batch", batchPanel_, Qt::BottomDockWidgetArea);
+  if (auto* dLog = findChild<QDockWidget*>("dock.log")) tabifyDockWidget(dLog, dBatch);
+  if (auto* dRefine = findChild<QDockWidget*>("dock.refinement")) dRefine->raise();
+  panelsMenu_->addAction(dBatch->toggleViewAction());
+  connect(batchPanel_, &widgets::BatchPanel::statusMessage, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 10000); });
+  connect(batchPanel_, &widgets::BatchPanel::planRequested, this,
+          [this](const QString& project, const QString& plan, const QString& id) {
+            openPlanFile(project, plan, tr("batch run %1").arg(id));
+          });
+}
+
+bool MainWindow::openPlanFile(const QString& projectFile, const QString& planFile,
+                              const QString& label) {
+  const QString wanted = QFileInfo(projectFile).canonicalFilePath();
+  if (wanted.isEmpty()) {
+    statusBar()->showMessage(tr("%1: the project %2 does not exist").arg(label, projectFile),
+                             10000);
+    return false;
+  }
+  if (wanted != QFileInfo(projectPath_).canonicalFilePath()) {
+    if (!maybeSave() || !openProject(wanted)) return false;
+  }
+  if (!loaded_ || !loaded_->ok()) {
+    statusBar()->showMessage(tr("%1: the project %2 does not load").arg(label, wanted), 10000);
+    return false;
+  }
+  QFile f(planFile);
+  if (!f.open(QIODevice::ReadOnly)) {
+    statusBar()->showMessage(tr("%1: cannot read %2").arg(label, planFile), 10000);
+    return false;
+  }
+  std::string error;
+  auto plan = tamp::readRefinedPlan(f.readAll().toStdString(), *loaded_, error);
+  if (!plan) {
+    statusBar()->showMessage(tr("%1: %2: %3").arg(label, planFile, QString::fromStdString(error)),
+                             10000);
+    return false;
+  }
+  // The plan stands alone: no refinement log or verifier result of a run
+  // in this window goes with it.
+  plan_ = std::make_shared<const tamp::RefinedPlan>(std::move(*plan));
+  runLog_.reset();
+  verification_.reset();
+  refinements_->setLog(nullptr);
+  refreshProblems();
+  timeline_->setPlan(plan_);
+  inspector_->setPlan(plan_);
+  trailAction_ = -1;
+  onTime(timeline_->time());
+  const QString text = tr("%1: %2 actions, %3 s of motion (%4)")
+                           .arg(label)
+                           .arg(plan_->actions.size())
+                           .arg(plan_->duration, 0, 'f', 1)
+                           .arg(QDir::toNativeSeparators(planFile));
+  statusRun_->setText(text);
+  appendLog(text);
+  if (auto* d = findChild<QDockWidget*>("dock.timeline")) d->raise();
+  return true;
 }
 
 // ------------------------------------------------------------- authoring

@@ -36,6 +36,7 @@ class QUndoStack;
 class QsciScintilla;
 
 namespace tasp::widgets {
+class BatchPanel;
 class PddlEditor;
 class RefinementTree;
 class SceneView;
@@ -126,6 +127,13 @@ class MainWindow : public QMainWindow {
   // form edit takes: one undoable text edit of the document's editor.
   [[nodiscard]] widgets::ScenePanel* scenePanel() const { return scenePanel_; }
   [[nodiscard]] widgets::EnvelopePanel* envelopePanel() const { return envelopePanel_; }
+  // The Batch panel (a batch's results, a small batch run on this machine).
+  [[nodiscard]] widgets::BatchPanel* batchPanel() const { return batchPanel_; }
+  // Shows a plan file written by `tasp plan --out` (a batch run's kept
+  // plan) in the timeline and 3D view, opening `projectFile` first when it
+  // is not the open project; false, and a status message, when the plan
+  // does not fit the project.
+  bool openPlanFile(const QString& projectFile, const QString& planFile, const QString& label);
   // Edits one value of a document open in an editor (absolute path) in
   // place (yaml_edit); false, and a status message, when it cannot.
   bool applyDocumentEdit(const QString& file, const widgets::DocumentEdit& edit);
@@ -200,6 +208,7 @@ class MainWindow : public QMainWindow {
   // A warning: a message box, or in scripted mode a line on stderr.
   void warn(const QString& title, const QString& text);
   void buildAuthoring();  // the Scene and Envelope docks
+  void buildBatch();      // the Batch dock
   void resetAuthoring();  // after a project is opened
   void authoringSelect(const QString& part, const QString& skill);
 
@@ -228,6 +237,7 @@ class MainWindow : public QMainWindow {
   widgets::Timeline* timeline_ = nullptr;
   widgets::ScenePanel* scenePanel_ = nullptr;
   widgets::EnvelopePanel* envelopePanel_ = nullptr;
+  widgets::BatchPanel* batchPanel_ = nullptr;
   QTimer* authorTimer_ = nullptr;                    // debounces reloads after document edits
   std::shared_ptr<const scene::Scene> authorScene_;  // the scene editor's text, loaded
   widgets::PlanRunner* runner_ = nullptr;
