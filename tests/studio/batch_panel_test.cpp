@@ -214,6 +214,19 @@ class BatchPanelTest : public QObject {
              QFileInfo(QString::fromStdString(solved->project)).canonicalFilePath());
     QVERIFY(w.runStatus().contains(QString::fromStdString(solved->id)));
     QVERIFY(w.grab().save(QString(TASP_ARTIFACTS) + "/batch_panel_window.png"));
+
+    // Again into the same folder without Resume: tasp refuses, and the
+    // panel says tasp's reason, not that the batch was stopped.
+    finished.clear();
+    QSignalSpy said(panel, &BatchPanel::statusMessage);
+    QVERIFY(panel->runBatch(dir.filePath("b.yaml")));
+    QVERIFY(finished.wait(60000));
+    QVERIFY(finished.first().first().toInt() != 0);
+    QVERIFY(!said.isEmpty());
+    QVERIFY2(said.last().first().toString().contains("--resume"),
+             qPrintable(said.last().first().toString()));
+    QCOMPARE(batch::readResults(dir.filePath("out/results.jsonl").toStdString()).records.size(),
+             2u);
   }
 
   // Cancel mid-batch: tasp stops (SIGINT), the results file holds whole

@@ -312,7 +312,7 @@ class StudioTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     const auto actions = w.panelsMenu()->actions();
-    QCOMPARE(actions.size(), 11);
+    QCOMPARE(actions.size(), 12);  // with the Batch panel (issue 19)
     // The 3D view is a panel too: floated into its own window it still draws.
     QVERIFY(w.openProject(kProjects + "/panda-sussman/project.yaml"));
     auto* view = w.findChild<QDockWidget*>("dock.view");

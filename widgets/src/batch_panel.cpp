@@ -321,6 +321,8 @@ bool BatchPanel::runBatch(const QString& batchFile) {
   }
   done_ = 0;
   pending_.clear();
+  lastLine_.clear();
+  cancelled_ = false;
   folder_ = out;
   folderLabel_->setText(tr("%1 (running %2)").arg(out, batchFile));
   folderLabel_->setToolTip(folderLabel_->text());
@@ -342,6 +344,7 @@ bool BatchPanel::runBatch(const QString& batchFile) {
 void BatchPanel::cancel() {
   if (!running() || process_->processId() <= 0) return;
   ::kill(static_cast<pid_t>(process_->processId()), SIGINT);
+  cancelled_ = true;
   say(tr("Stopping the batch..."));
 }
 
@@ -369,6 +372,8 @@ void BatchPanel::onOutput() {
       progress_->setRange(0, std::max(1, total_));
       progress_->setValue(done_);
       finishedRun = true;
+    } else {
+      lastLine_ = line;
     }
     say(line);
   }
@@ -383,11 +388,10 @@ void BatchPanel::onFinished(int exitCode, bool crashed) {
   refresh();
   if (crashed)
     say(tr("tasp batch run ended abnormally; the recorded runs are shown"));
-  else if (exitCode != 0 && done_ < total_)
-    say(tr("Batch stopped after %1 of %2 runs (exit %3); Resume runs the rest")
-            .arg(done_)
-            .arg(total_)
-            .arg(exitCode));
+  else if (exitCode != 0 && cancelled_)
+    say(tr("Batch stopped after %1 of %2 runs; Resume runs the rest").arg(done_).arg(total_));
+  else if (exitCode != 0)
+    say(tr("tasp batch run failed (exit %1): %2").arg(exitCode).arg(lastLine_));
   Q_EMIT batchFinished(crashed ? -1 : exitCode);
 }
 

@@ -89,7 +89,9 @@ class BatchPanel : public QWidget {
   void say(const QString& text);
 
   QString tasp_, folder_, batchFile_;
-  QString pending_;  // a partial line of the process's output
+  QString pending_;   // a partial line of the process's output
+  QString lastLine_;  // its last line other than a progress line (an error's)
+  bool cancelled_ = false;
   int done_ = 0, total_ = 0;
   QProcess* process_ = nullptr;
   QLabel* folderLabel_ = nullptr;
