@@ -311,6 +311,15 @@ void MainWindow::buildActions() {
       ->setObjectName("newProjectFromRobot");
   file->addAction(tr("&Open..."), QKeySequence::Open, this, &MainWindow::openDialog);
   recentMenu_ = file->addMenu(tr("Open &Recent"));
+  file->addAction(tr("Open &Plan..."), this, [this] {
+    if (projectPath_.isEmpty()) {
+      statusBar()->showMessage(tr("Open the project the plan was made for first"), 5000);
+      return;
+    }
+    const QString f = QFileDialog::getOpenFileName(this, tr("Open Plan"), QString(),
+                                                   tr("Refined plans (*.json)"));
+    if (!f.isEmpty()) openPlanFile(projectPath_, f, QFileInfo(f).fileName());
+  });
   file->addAction(tr("Open &Batch Results..."), this, [this] {
     const QString dir =
         QFileDialog::getExistingDirectory(this, tr("Open Batch Results"), batchPanel_->folder());

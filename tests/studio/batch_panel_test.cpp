@@ -215,6 +215,15 @@ class BatchPanelTest : public QObject {
     QVERIFY(w.runStatus().contains(QString::fromStdString(solved->id)));
     QVERIFY(w.grab().save(QString(TASP_ARTIFACTS) + "/batch_panel_window.png"));
 
+    // A kept plan that is not a plan: the status bar says which file and why.
+    const batch::RunRecord& other = rf.records[rf.records[0].id == solved->id ? 1 : 0];
+    const QString otherPlan =
+        dir.filePath("out/runs/" + QString::fromStdString(other.id) + "/plan.json");
+    write(otherPlan, "{\"schema\": \"tasp.refined-plan/2\"}");
+    panel->activateRun(rowOf(runs, QString::fromStdString(other.id)));
+    QVERIFY2(w.statusBar()->currentMessage().contains(otherPlan),
+             qPrintable(w.statusBar()->currentMessage()));
+
     // Again into the same folder without Resume: tasp refuses, and the
     // panel says tasp's reason, not that the batch was stopped.
     finished.clear();
