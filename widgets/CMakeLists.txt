@@ -28,5 +28,6 @@ target_link_libraries(tasp_widgets
 # No QT_NO_KEYWORDS: QScintilla's headers use `signals:` and `slots:`. Our
 # own code writes Q_SIGNALS / Q_SLOTS / Q_EMIT all the same.
 
-# The batch report's plots: a library of its own, linked by `tasp` too.
+# The batch report's plots: a library of its own (Qt Charts), loaded by
+# `tasp` as a module and linkable by the studio's Batch panel.
 add_subdirectory(report_plots)
