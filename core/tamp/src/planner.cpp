@@ -238,7 +238,7 @@ void Loop::endBeforeApproach(Node& n) const {
 
 Loop::Pass Loop::runPass(std::optional<int> lengthBound) {
   auto finish = [&](PlanStatus status, std::string reason) -> Pass {
-    return Pass{status, std::move(reason), std::nullopt};
+    return Pass{status, std::move(reason), std::nullopt, {}};
   };
   Node root;
   AtomSet abstract;
