@@ -1,7 +1,7 @@
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-add_executable(tasp main.cpp batch_command.cpp commands.cpp files.cpp geometry_commands.cpp ik_command.cpp limits.cpp
+add_executable(tasp main.cpp batch_command.cpp batch_slurm_command.cpp commands.cpp files.cpp geometry_commands.cpp ik_command.cpp limits.cpp
                     plan_commands.cpp verify_command.cpp)
 target_link_libraries(tasp PRIVATE tasp_build_flags tasp::pddl tasp::validate tasp::grounding
                       tasp::symbolic tasp::scene tasp::collision tasp::motion tasp::project

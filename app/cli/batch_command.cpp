@@ -9,12 +9,14 @@
 #include <set>
 #include <thread>
 
+#include "batch_slurm_command.hpp"
 #include "exit_codes.hpp"
 #include "plan_commands.hpp"
 #include "tasp/batch/batch_file.hpp"
 #include "tasp/batch/pool.hpp"
 #include "tasp/batch/report.hpp"
 #include "tasp/batch/run_record.hpp"
+#include "tasp/batch/slurm.hpp"
 #include "tasp/common/files.hpp"
 #include "tasp/project/trust.hpp"
 
@@ -47,27 +49,31 @@ std::string selfExecutable() {
 
 }  // namespace
 
+int checkWrapperAllowed(const std::string& batchPath, const std::vector<std::string>& wrapper,
+                        bool allowPrograms) {
+  // Consent: a wrapper is a program the batch file makes us run.
+  if (wrapper.empty() || allowPrograms) return kSuccess;
+  const std::vector<std::string> args(wrapper.begin() + 1, wrapper.end());
+  const std::string line = project::commandLine(wrapper.front(), args);
+  const project::TrustList trusted = project::readTrustFile(project::trustFilePath());
+  if (!trusted.error.empty()) std::cerr << "tasp batch: warning: " << trusted.error << "\n";
+  if (trusted.commandLines.count(line)) return kSuccess;
+  std::cerr << batchPath << ": error: the batch file starts every run through a program you "
+            << "have not allowed; nothing was run:\n  " << line << "\n"
+            << "tasp batch: run it with --allow-programs, or add that line to "
+            << (project::trustFilePath().empty() ? std::string("the trust file")
+                                                 : project::trustFilePath())
+            << "\n";
+  return kNotTrusted;
+}
+
 int runBatchRun(const BatchRunOptions& o, const StopToken& stop) {
   const batch::LoadedBatch lb = batch::loadBatchFile(o.file, plannerChoices);
   if (!lb.diagnostics.empty()) std::cerr << lb.diagnostics.formatAll();
   if (!lb.file) return kInputError;
   const batch::BatchFile& file = *lb.file;
-  // Consent: a wrapper is a program the batch file makes us run.
-  if (!file.wrapper.empty() && !o.allowPrograms) {
-    const std::vector<std::string> args(file.wrapper.begin() + 1, file.wrapper.end());
-    const std::string line = project::commandLine(file.wrapper.front(), args);
-    const project::TrustList trusted = project::readTrustFile(project::trustFilePath());
-    if (!trusted.error.empty()) std::cerr << "tasp batch: warning: " << trusted.error << "\n";
-    if (!trusted.commandLines.count(line)) {
-      std::cerr << o.file << ": error: the batch file starts every run through a program you "
-                << "have not allowed; nothing was run:\n  " << line << "\n"
-                << "tasp batch: run it with --allow-programs, or add that line to "
-                << (project::trustFilePath().empty() ? std::string("the trust file")
-                                                     : project::trustFilePath())
-                << "\n";
-      return kNotTrusted;
-    }
-  }
+  if (const int code = checkWrapperAllowed(o.file, file.wrapper, o.allowPrograms); code != 0)
+    return code;
   batch::PoolOptions po;
   po.taspExecutable = selfExecutable();
   po.jobs =
@@ -75,6 +81,23 @@ int runBatchRun(const BatchRunOptions& o, const StopToken& stop) {
   po.resume = o.resume;
   po.keepPlans = o.keepPlans;
   po.stop = stop;
+  const std::size_t runCount = batch::expandRuns(file).size();
+  if (!o.slice.empty()) {
+    const auto spec = batch::parseSliceSpec(o.slice);
+    if (!spec) {
+      std::cerr << "tasp batch: error: --slice " << o.slice
+                << ": give I/N with 0 <= I < N (slice I of N)\n";
+      return kUsageError;
+    }
+    const std::vector<batch::Slice> parts = batch::slices(runCount, spec->second);
+    if (spec->first >= parts.size() || parts[spec->first].count == 0) {
+      std::cerr << "tasp batch: slice " << o.slice << " holds no runs (the batch has " << runCount
+                << ")\n";
+      return kSuccess;
+    }
+    po.first = parts[spec->first].first;
+    po.count = parts[spec->first].count;
+  }
   const bool tty = ::isatty(2) == 1;
   bool drewLine = false;
   po.progress = [&](const batch::PoolProgress& p) {
@@ -95,8 +118,9 @@ int runBatchRun(const BatchRunOptions& o, const StopToken& stop) {
                 << (r.message.empty() ? "" : " (" + r.message + ")") << "\n";
     }
   };
-  std::cerr << "tasp batch: " << batch::expandRuns(file).size() << " runs, " << po.jobs
-            << " at a time, into " << file.output << "\n";
+  std::cerr << "tasp batch: " << (po.count ? po.count : runCount) << " runs"
+            << (po.count ? " (slice " + o.slice + " of " + std::to_string(runCount) + ")" : "")
+            << ", " << po.jobs << " at a time, into " << file.output << "\n";
   const batch::PoolResult r = batch::runPool(file, po);
   if (drewLine) std::cerr << "\n";
   if (!r.error.empty()) {
@@ -133,8 +157,9 @@ int runBatchStatus(const std::string& out) {
             << ", missing: " << missing.size() << "\n";
   for (const char* s : {"ok", "failed", "timeout", "crash", "memory", "bad-input"})
     std::cout << "  " << s << ": " << counts[s] << "\n";
+  const bool slurmOk = printSlurmStatus(out, m, have, std::cout);
   for (const auto& id : missing) std::cout << "missing " << id << "\n";
-  return rf.errors.empty() ? kSuccess : kInputError;
+  return rf.errors.empty() && slurmOk ? kSuccess : kInputError;
 }
 
 int runBatchCollect(const std::string& out, const std::string& format) {

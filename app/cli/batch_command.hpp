@@ -1,7 +1,10 @@
 #pragma once
-// `tasp batch run|status|collect`: many planner runs from one batch file
-// (docs/batch-format.md), on the local pool of processes (core/batch).
+// `tasp batch run|status|collect|report`: many planner runs from one batch
+// file (docs/batch-format.md), on the local pool of processes (core/batch);
+// `tasp batch slurm|cancel` (batch_slurm_command.hpp) runs the same runner
+// in the tasks of a Slurm job array.
 #include <string>
+#include <vector>
 
 #include "tasp/common/budget.hpp"
 
@@ -13,8 +16,14 @@ struct BatchRunOptions {
   bool resume = false;
   bool keepPlans = false;
   bool allowPrograms = false;  // run the batch file's wrapper without the trust file
+  std::string slice;           // "I/N": only slice I of N (batch::slices); "" all
 };
 int runBatchRun(const BatchRunOptions& o, const StopToken& stop);
+// kSuccess when the batch file starts no wrapper program, or the user
+// allowed it (`allowPrograms`, or its command line in the trust file);
+// else says why on stderr and returns kNotTrusted.
+int checkWrapperAllowed(const std::string& batchPath, const std::vector<std::string>& wrapper,
+                        bool allowPrograms);
 int runBatchStatus(const std::string& out);
 int runBatchCollect(const std::string& out, const std::string& format);
 // The table per task x setting combination on stdout; with `html`, also

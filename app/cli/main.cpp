@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "batch_command.hpp"
+#include "batch_slurm_command.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "geometry_commands.hpp"
@@ -354,10 +355,46 @@ int main(int argc, char** argv) {
   batchRun->add_flag("--allow-programs", bo.allowPrograms,
                      "Start the runs through the batch file's `wrapper` without asking "
                      "(otherwise its command line must be in the trust file)");
+  batchRun->add_option("--slice", bo.slice,
+                       "Run only slice I of N (I/N, 0 <= I < N: the runs cut into N "
+                       "contiguous parts, as the tasks of `tasp batch slurm` do)");
   batchRun->footer(kExitCodes);
+  BatchSlurmOptions bso;
+  auto* batchSlurm = batchCmd->add_subcommand(
+      "slurm",
+      "Submit a batch to Slurm as one job array (sbatch): each task runs a slice of the runs "
+      "with `tasp batch run --slice` into the shared output folder");
+  batchSlurm->add_option("file", bso.file, "Batch file (YAML, docs/batch-format.md)")->required();
+  batchSlurm->add_option("--partition", bso.partition, "Slurm partition (default: the cluster's)");
+  batchSlurm->add_option("--array-limit", bso.arrayLimit, "At most K array tasks at a time")
+      ->check(CLI::PositiveNumber);
+  batchSlurm
+      ->add_option("--tasks", bso.tasks,
+                   "Array tasks, each running one slice of the runs (default: one per "
+                   "--cpus-per-task runs, at most 1000)")
+      ->check(CLI::PositiveNumber);
+  batchSlurm
+      ->add_option("--cpus-per-task", bso.cpusPerTask,
+                   "CPUs each task asks for, and its runs at a time")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  batchSlurm->add_flag("--dry-run", bso.dryRun,
+                       "Write OUT/slurm/job.sh and print the sbatch command; submit nothing");
+  batchSlurm->add_flag("--resume", bso.resume,
+                       "Submit only the slices with runs not recorded (after cancelled or "
+                       "failed tasks)");
+  batchSlurm->add_flag("--allow-programs", bso.allowPrograms,
+                       "Start the runs through the batch file's `wrapper` without asking "
+                       "(otherwise its command line must be in the trust file)");
+  batchSlurm->footer(kExitCodes);
   std::string batchOut;
+  auto* batchCancel = batchCmd->add_subcommand(
+      "cancel", "Cancel a batch's Slurm jobs still pending or running (scancel)");
+  batchCancel->add_option("out", batchOut, "The batch's output folder")->required();
   auto* batchStatus = batchCmd->add_subcommand(
-      "status", "Count a batch's results by status and list the runs not recorded yet");
+      "status",
+      "Count a batch's results by status, list the runs not recorded yet and, for a "
+      "Slurm batch, each array task's state");
   batchStatus->add_option("out", batchOut, "The batch's output folder")->required();
   std::string collectFormat = "json";
   auto* batchCollect =
@@ -420,6 +457,8 @@ int main(int argc, char** argv) {
     }
     if (*ikCmd) return runIk(io, stop.token());
     if (*batchRun) return runBatchRun(bo, stop.token());
+    if (*batchSlurm) return runBatchSlurm(bso);
+    if (*batchCancel) return runBatchCancel(batchOut);
     if (*batchStatus) return runBatchStatus(batchOut);
     if (*batchCollect) return runBatchCollect(batchOut, collectFormat);
     if (*batchReport) return runBatchReport(batchOut, reportHtml);

@@ -137,6 +137,18 @@ target_compile_definitions(batch_cli_test PRIVATE TASP_CLI="$<TARGET_FILE:tasp>"
 add_dependencies(batch_cli_test tasp)
 gtest_discover_tests(batch_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# `tasp batch slurm` on a real single-node Slurm it starts itself (issue 19):
+# needs root and Debian's slurm-wlm and munge (packaging/install-deps.sh).
+# Its tests run one at a time: each starts a cluster of its own.
+add_executable(slurm_cluster_test slurm_cluster_test.cpp)
+target_link_libraries(slurm_cluster_test PRIVATE tasp_build_flags GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(slurm_cluster_test PRIVATE TASP_CLI="$<TARGET_FILE:tasp>"
+                                                      TASP_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
+                                                      TASP_PROJECTS="${CMAKE_SOURCE_DIR}/projects")
+add_dependencies(slurm_cluster_test tasp)
+gtest_discover_tests(slurm_cluster_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+
 # The skills' Cartesian chains through motion::cartesianPath (issue 20).
 add_executable(cartesian_skill_test cartesian_skill_test.cpp)
 target_link_libraries(cartesian_skill_test PRIVATE tasp_build_flags tasp::tamp tasp::project

@@ -211,18 +211,37 @@ PoolResult runPool(const BatchFile& file, const PoolOptions& o) {
     result.error = "cannot create the output folder " + out.string() + ": " + ec.message();
     return result;
   }
-  // One pool per output folder and machine at a time (Slurm tasks on other
-  // nodes share the folder through O_APPEND lines and distinct run ids).
-  const int lockFd = ::open((out / ".pool.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (lockFd < 0 || ::flock(lockFd, LOCK_EX | LOCK_NB) != 0) {
-    if (lockFd >= 0) ::close(lockFd);
-    result.error = "another `tasp batch run` is writing " + out.string();
+  // One pool per output folder at a time, or one per slice: a whole-batch
+  // pool holds .pool.lock exclusively; a slice's pool (a Slurm array task,
+  // several of which may share a node) holds it shared and its own slice's
+  // lock exclusively. Results from several pools meet in results.jsonl
+  // through single O_APPEND writes of whole lines and distinct run ids.
+  const bool slice = o.first > 0 || o.count > 0;
+  auto lock = [&](const fs::path& p, int how) {
+    const int fd = ::open(p.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd >= 0 && ::flock(fd, how | LOCK_NB) == 0) return fd;
+    if (fd >= 0) ::close(fd);
+    return -1;
+  };
+  struct CloseLocks {
+    std::vector<int> fds;
+    ~CloseLocks() {
+      for (int fd : fds) ::close(fd);
+    }
+  } locks;
+  const int batchLock = lock(out / ".pool.lock", slice ? LOCK_SH : LOCK_EX);
+  const int sliceLock = batchLock < 0 || !slice
+                            ? batchLock
+                            : lock(out / (".pool-" + std::to_string(o.first) + "-" +
+                                          std::to_string(o.count) + ".lock"),
+                                   LOCK_EX);
+  for (int fd : {batchLock, sliceLock})
+    if (fd >= 0 && (locks.fds.empty() || locks.fds.back() != fd)) locks.fds.push_back(fd);
+  if (batchLock < 0 || sliceLock < 0) {
+    result.error = std::string("another `tasp batch run` is writing ") +
+                   (slice ? "these runs of " : "") + out.string();
     return result;
   }
-  struct CloseLock {
-    int fd;
-    ~CloseLock() { ::close(fd); }
-  } closeLock{lockFd};
 
   const std::vector<Run> all = expandRuns(file);
   if (std::string why = writeFileAtomically((out / "runs.json").string(), manifestJson(file, all));

@@ -158,6 +158,10 @@ ResultsFile readResults(const std::string& path) {
         out.records.push_back(std::move(r));
       }
     } catch (const std::exception& e) {
+      // A last line with no newline that is not a record yet is one being
+      // appended right now by another process (a Slurm task of the same
+      // batch): not recorded so far, and no error.
+      if (in.eof() && !f.text->empty() && f.text->back() != '\n') break;
       out.errors.push_back(path + ":" + std::to_string(n) +
                            ": not a run record: " + tasp::printable(e.what(), 200));
     }
