@@ -119,7 +119,9 @@ int runBatchRun(const BatchRunOptions& o, const StopToken& stop) {
     }
   };
   std::cerr << "tasp batch: " << (po.count ? po.count : runCount) << " runs"
-            << (po.count ? " (slice " + o.slice + " of " + std::to_string(runCount) + ")" : "")
+            << (po.count
+                    ? " (slice " + o.slice + " of the batch's " + std::to_string(runCount) + ")"
+                    : "")
             << ", " << po.jobs << " at a time, into " << file.output << "\n";
   const batch::PoolResult r = batch::runPool(file, po);
   if (drewLine) std::cerr << "\n";

@@ -229,6 +229,46 @@ TEST(BatchRun, ResumeAfterSigintFinishesWithoutRepeatingRuns) {
   for (std::size_t i = 0; i < first.size(); ++i) EXPECT_EQ(all[i], first[i]);
 }
 
+// Slices (the tasks of `tasp batch slurm`) of one batch run at once into
+// one folder: each holds its own slice's lock, so a second pool on the
+// same slice, or on the whole batch, is refused while the other slice runs
+// alongside; results.jsonl ends with every run once, complete lines only.
+TEST(BatchRun, SlicesRunAtOnceIntoOneFolderAndASliceRunsOnlyOnce) {
+  const fs::path d = freshDir("slices");
+  write(d / "b.yaml", twoProjects() + "seeds: 1..3\ntime_limit: 120\noutput: out\n");
+  const std::string file = (d / "b.yaml").string();
+  BoundedRun sameSlice, wholeBatch, otherSlice;
+  RunOptions o;
+  o.killAfter = 300;
+  // Once slice 0's pool holds its locks (it has opened results.jsonl).
+  o.whileRunning = [&](pid_t) {
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!fs::exists(d / "out" / "results.jsonl") &&
+           std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    sameSlice = tasp({"batch", "run", file, "--slice", "0/2", "--resume"});
+    wholeBatch = tasp({"batch", "run", file, "--resume"});
+    otherSlice = tasp({"batch", "run", file, "--slice", "1/2", "-j", "1"});
+  };
+  const auto first = runProgram(kTasp, {"batch", "run", file, "--slice", "0/2", "-j", "1"}, o);
+  EXPECT_EQ(first.code, 0) << first.err;
+  EXPECT_NE(first.err.find("3 runs (slice 0/2 of the batch's 6)"), std::string::npos) << first.err;
+  EXPECT_NE(sameSlice.code, 0);
+  EXPECT_NE(sameSlice.err.find("another `tasp batch run` is writing these runs"), std::string::npos)
+      << sameSlice.err;
+  EXPECT_NE(wholeBatch.code, 0);
+  EXPECT_NE(wholeBatch.err.find("another `tasp batch run` is writing"), std::string::npos)
+      << wholeBatch.err;
+  EXPECT_EQ(otherSlice.code, 0) << otherSlice.err;
+  const auto rs = results(d / "out");
+  EXPECT_EQ(rs.size(), 6u);
+  EXPECT_EQ(byId(rs).size(), 6u) << "each run once";
+  for (const json& x : rs) EXPECT_EQ(x["status"], "ok") << x.dump();
+  const auto bad = tasp({"batch", "run", file, "--slice", "2/2"});
+  EXPECT_EQ(bad.code, 30) << "slice 2 of 2 does not exist";
+  EXPECT_NE(bad.err.find("0 <= I < N"), std::string::npos) << bad.err;
+}
+
 TEST(BatchRun, SameSeedsGiveIdenticalPlans) {
   const fs::path d = freshDir("same");
   const std::string body = "projects: [" + (kProjects / "obstacle-first").string() +

@@ -56,3 +56,5 @@ tasp_unit_test(ik_test SOURCES ik_test.cpp LIBS tasp::motion tasp::collision tas
 target_compile_definitions(ik_test PRIVATE TASP_MODELS="${CMAKE_SOURCE_DIR}/projects/models")
 # Work in a forked, bounded copy of the process (assimp's mesh import).
 tasp_unit_test(isolated_call_test SOURCES isolated_call_test.cpp LIBS tasp::common)
+# Batch runs on Slurm: slices, job script, squeue/sacct output (issue 19).
+tasp_unit_test(batch_slurm_test SOURCES batch_slurm_test.cpp LIBS tasp::batch)
