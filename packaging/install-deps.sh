@@ -32,6 +32,9 @@ packages=(
   # .deb's Depends, lintian checks the packages, desktop-file-validate the
   # desktop entry, update-mime-database (shared-mime-info) the MIME type
   dpkg-dev lintian desktop-file-utils shared-mime-info
+  # `tasp batch slurm` (issue 19): tests/integration/slurm_cluster_test starts
+  # a single-node cluster (slurmctld + slurmd, munged for authentication)
+  slurm-wlm munge
 )
 
 missing=()

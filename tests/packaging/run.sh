@@ -111,7 +111,7 @@ echo "$version"
 # every exit code of the --help footer.
 man_text=$(zcat "$dest/usr/share/man/man1/tasp.1.gz" | sed 's/\\-/-/g')
 for cmd in "" solve validate check robot "scene check" "scene acm" motion plan execute verify \
-           "project check" "batch run" "batch status" "batch collect" "batch report"; do
+           "project check" "batch run" "batch slurm" "batch cancel" "batch status" "batch collect" "batch report"; do
   # shellcheck disable=SC2086
   for opt in $("$dest/usr/bin/tasp" $cmd --help | grep -o -- '--[a-z][a-z-]*' | sort -u); do
     grep -q -- "$opt" <<< "$man_text" ||
