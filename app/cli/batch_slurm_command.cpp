@@ -182,6 +182,10 @@ int runBatchSlurm(const BatchSlurmOptions& o) {
   if (o.resume)
     for (const batch::SlurmJob& job : jobs.jobs) {
       const JobStates js = jobStates(job);
+      if (js.states.empty())
+        for (const std::string& n : js.notes)
+          std::cerr << "tasp batch slurm: warning: cannot tell whether job " << job.id
+                    << " still runs: " << n << "\n";
       for (const auto& [i, s] : js.states)
         if (active(batch::taskStateFromSlurm(s)) &&
             std::find(job.indices.begin(), job.indices.end(), i) != job.indices.end())
