@@ -24,7 +24,7 @@ target_link_libraries(tasp_widgets
   PUBLIC Qt6::Widgets Qt6::OpenGLWidgets tasp::tamp tasp::verify tasp::project tasp::pddl tasp::scene
          tasp::batch
   PRIVATE tasp_build_flags Qt6::OpenGL Qt6::PrintSupport ${QSCINTILLA_LIBRARY}
-          ${OPENSCENEGRAPH_LIBRARIES})
+          ${OPENSCENEGRAPH_LIBRARIES} tasp::report_plots)
 # No QT_NO_KEYWORDS: QScintilla's headers use `signals:` and `slots:`. Our
 # own code writes Q_SIGNALS / Q_SLOTS / Q_EMIT all the same.
 

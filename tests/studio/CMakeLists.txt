@@ -66,6 +66,7 @@ target_include_directories(autosave_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR
 
 # The Batch panel (issue 19): results tables, a batch run from the panel
 # (the tasp binary as a child process), Cancel/Resume, a run's plan opened.
-tasp_gui_test(NAME batch_panel_test SOURCES batch_panel_test.cpp LIBS tasp_studio_window tasp::batch)
+tasp_gui_test(NAME batch_panel_test SOURCES batch_panel_test.cpp LIBS tasp_studio_window tasp::batch
+              tasp::report_plots)
 target_compile_definitions(batch_panel_test PRIVATE TASP_CLI="$<TARGET_FILE:tasp>")
 add_dependencies(batch_panel_test tasp)

@@ -6,6 +6,8 @@
 #include <signal.h>
 
 #include <QAbstractItemView>
+#include <QChart>
+#include <QChartView>
 #include <QFile>
 #include <QHeaderView>
 #include <QProcess>
@@ -21,6 +23,7 @@
 
 #include "main_window.hpp"
 #include "tasp/batch/report.hpp"
+#include "tasp/batch/report_series.hpp"
 #include "tasp/batch/run_record.hpp"
 #include "tasp/tamp/tamp.hpp"
 #include "tasp/widgets/batch_panel.hpp"
@@ -131,6 +134,22 @@ class BatchPanelTest : public QObject {
     for (int i = 1; i < runs->rowCount(); ++i)
       QVERIFY(sortValue(runs, i - 1, RTime) >= sortValue(runs, i, RTime));
 
+    // The report's three plots, from the same records: one series per
+    // setting in the success-rate and length plots, a box series per
+    // setting in the time plot.
+    std::size_t withSolved = 0;
+    const auto series = batch::seriesBySetting(rf.records);
+    for (const auto& ss : series) withSolved += ss.solved.empty() ? 0 : 1;
+    QVERIFY(series.size() >= 2u);
+    for (const char* name : {"batch.plot.times", "batch.plot.solved", "batch.plot.length"}) {
+      auto* view = panel.findChild<QChartView*>(name);
+      QVERIFY2(view && view->chart(), name);
+      QVERIFY2(!view->chart()->title().isEmpty(), name);
+      const auto n = static_cast<std::size_t>(view->chart()->series().size());
+      QVERIFY2(n >= withSolved && n <= series.size(), name);
+    }
+    panel.tabs()->setCurrentIndex(3);
+    QVERIFY(panel.grab().save(QString(TASP_ARTIFACTS) + "/batch_panel_plot_solved.png"));
     panel.tabs()->setCurrentIndex(0);
     QVERIFY(panel.grab().save(QString(TASP_ARTIFACTS) + "/batch_panel_summary.png"));
     panel.tabs()->setCurrentIndex(1);

@@ -3,6 +3,8 @@
 #include <signal.h>
 
 #include <QApplication>
+#include <QChart>
+#include <QChartView>
 #include <QCheckBox>
 #include <QDir>
 #include <QFileDialog>
@@ -21,12 +23,15 @@
 #include <QTableView>
 #include <QThread>
 #include <QVBoxLayout>
+#include <memory>
 #include <set>
+#include <utility>
 
 #include "tasp/batch/batch_file.hpp"
 #include "tasp/batch/report.hpp"
 #include "tasp/batch/run_record.hpp"
 #include "tasp/motion/motion.hpp"
+#include "tasp/report_plots/report_charts.hpp"
 #include "tasp/symbolic/planners.hpp"
 
 namespace tasp::widgets {
@@ -160,6 +165,18 @@ BatchPanel::BatchPanel(QWidget* parent) : QWidget(parent), tasp_(findTasp()) {
   tabs_ = new QTabWidget(this);
   tabs_->addTab(summary_, tr("Summary"));
   tabs_->addTab(runs_, tr("Runs"));
+  // The same plots as `tasp batch report --html` (one colour per setting
+  // in all three).
+  for (const auto& [name, title] : {std::pair{"batch.plot.times", tr("Times")},
+                                    std::pair{"batch.plot.solved", tr("Solved within")},
+                                    std::pair{"batch.plot.length", tr("Time vs length")}}) {
+    auto* view = new QChartView(this);
+    view->setObjectName(name);
+    view->setRenderHint(QPainter::Antialiasing);
+    view->setMinimumSize(200, 150);
+    plots_.push_back(view);
+    tabs_->addTab(view, title);
+  }
   layout->addWidget(tabs_, 1);
 
   connect(openButton_, &QPushButton::clicked, this, &BatchPanel::chooseResults);
@@ -282,6 +299,15 @@ void BatchPanel::refresh() {
     if (!ok) colourRow(row, kFailed);
     runsModel_->appendRow(row);
   }
+  // setChart passes the new chart to the view and gives the old one back.
+  auto show = [](QChartView* view, std::unique_ptr<QChart> chart) {
+    QChart* old = view->chart();
+    view->setChart(chart.release());
+    delete old;
+  };
+  show(plots_[0], report_plots::makeTimeDistributionChart(rf.records));
+  show(plots_[1], report_plots::makeSuccessRateChart(rf.records));
+  show(plots_[2], report_plots::makeTimeAgainstLengthChart(rf.records));
   for (QTableView* view : {summary_, runs_}) {
     const int section = view->horizontalHeader()->sortIndicatorSection();
     if (section >= 0) view->sortByColumn(section, view->horizontalHeader()->sortIndicatorOrder());

@@ -12,6 +12,7 @@
 // asks the window to show that run's kept plan (planRequested).
 #include <QString>
 #include <QWidget>
+#include <vector>
 
 class QCheckBox;
 class QLabel;
@@ -23,6 +24,7 @@ class QStandardItemModel;
 class QTableView;
 class QTabWidget;
 class QModelIndex;
+class QChartView;
 
 namespace tasp::widgets {
 
@@ -107,6 +109,8 @@ class BatchPanel : public QWidget {
   QTableView* runs_ = nullptr;
   QStandardItemModel* summaryModel_ = nullptr;
   QStandardItemModel* runsModel_ = nullptr;
+  // The report's three plots (widgets/report_plots), redrawn with the tables.
+  std::vector<QChartView*> plots_;
 };
 
 }  // namespace tasp::widgets
