@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "abstract_state.hpp"
@@ -29,6 +30,11 @@ std::vector<std::string> worldChanges(const scene::SceneState& a, const scene::S
 // attachment in both worlds (locations and regions never move).
 bool entityUnchanged(const scene::SceneState& a, const scene::SceneState& b,
                      const std::string& name);
+// Whether an obstruction fact "(P obstacle target)" learned in `learnedIn`
+// holds in `here` too: both its objects stand as they stood (geometry that
+// has not changed).
+bool standsAsLearned(const std::string& fact, const scene::SceneState& here,
+                     const scene::SceneState& learnedIn);
 
 // What the domain says about the obstruction predicate.
 struct ObstructionUse {
@@ -167,13 +173,11 @@ class Loop {
   // uses the predicate to forbid (ObstructionUse::onlyForbids): a carried
   // fact that does not hold yet can then only make a task plan more
   // cautious, never invalid.
-  std::vector<std::string> carried_;
-  std::map<std::string, scene::SceneState> carriedWorld_;  // where each was learned
-  // Carried facts that do not hold in the start world: their obstacle or
-  // target stands elsewhere than where the fact was learned (the open door,
-  // closed at the start). A task search that knows them is more cautious
-  // than the problem, so its "no plan" proves nothing (item 6).
-  std::vector<std::string> assumedAtRoot_;
+  // Each with the world it was learned in: one whose obstacle or target
+  // stands elsewhere at the start (the open door, closed at the start) is
+  // an assumption there, and a search that knows it is more cautious than
+  // the problem, so its "no plan" proves nothing (item 6).
+  std::vector<std::pair<std::string, scene::SceneState>> carried_;
   RefinementLog log_;
   std::vector<std::string> learnedAll_;  // every fact learned in this pass
 };

@@ -72,6 +72,13 @@ std::vector<std::string> worldChanges(const scene::SceneState& a, const scene::S
   return out;
 }
 
+bool standsAsLearned(const std::string& fact, const scene::SceneState& here,
+                     const scene::SceneState& learnedIn) {
+  const auto g = parseGroundStep(fact);
+  return g && g->args.size() == 2 && entityUnchanged(here, learnedIn, g->args[0]) &&
+         entityUnchanged(here, learnedIn, g->args[1]);
+}
+
 bool entityUnchanged(const scene::SceneState& a, const scene::SceneState& b,
                      const std::string& name) {
   const scene::Scene& sc = a.scene();

@@ -107,11 +107,10 @@ PlanResult Loop::run() {
                {{"pass", pass_}, {"actions", static_cast<double>(n)}});
       if (options_.onPlan) options_.onPlan(*p.plan);
       if (obstruction_.onlyForbids)
-        for (const auto& [f, world] : p.learnedIn)
-          if (std::find(carried_.begin(), carried_.end(), f) == carried_.end()) {
-            carried_.push_back(f);
-            carriedWorld_.emplace(f, world);
-          }
+        for (const auto& learned : p.learnedIn)
+          if (std::none_of(carried_.begin(), carried_.end(),
+                           [&](const auto& c) { return c.first == learned.first; }))
+            carried_.push_back(learned);
       result.plan = std::move(p.plan);
       if (!anytime_) return finish(PlanStatus::Solved, "");
       bound = static_cast<int>(n);
@@ -128,15 +127,16 @@ PlanResult Loop::run() {
     // the start: search again without them, which is the search the proof
     // is about (a door open where the fact was learned, closed at the start,
     // would otherwise rule out every way that never opens it).
-    if (exhausted && !assumedAtRoot_.empty()) {
+    std::vector<std::string> assumed;
+    for (const auto& [f, learnedIn] : carried_)
+      if (!standsAsLearned(f, start, learnedIn)) assumed.push_back(f);
+    if (exhausted && !assumed.empty()) {
       progress("tamp.anytime-retry",
                "pass " + std::to_string(pass_) + " (fewer than " + std::to_string(*bound) +
-                   " actions) found none knowing " + joined(assumedAtRoot_) +
+                   " actions) found none knowing " + joined(assumed) +
                    ", which do not hold at the start: searching again without them");
-      for (const std::string& f : assumedAtRoot_) {
-        carried_.erase(std::remove(carried_.begin(), carried_.end(), f), carried_.end());
-        carriedWorld_.erase(f);
-      }
+      std::erase_if(carried_,
+                    [&](const auto& c) { return !standsAsLearned(c.first, start, c.second); });
       continue;
     }
     const bool proof = exhausted;
@@ -162,11 +162,7 @@ std::vector<Loop::Node> Loop::backtrackPoints(const Node& failed, const std::str
     for (const std::string& f : failed.learned) {
       const int at = failed.learnedAt.count(f) ? failed.learnedAt.at(f) : 0;
       if (at <= j || failed.states[uj].count(f)) continue;
-      const auto g = parseGroundStep(f);
-      if (!g || g->args.size() != 2) continue;
-      const auto& w = failed.worlds[static_cast<std::size_t>(at)];
-      if (entityUnchanged(failed.worlds[uj], w, g->args[0]) &&
-          entityUnchanged(failed.worlds[uj], w, g->args[1]))
+      if (standsAsLearned(f, failed.worlds[uj], failed.worlds[static_cast<std::size_t>(at)]))
         carry.push_back(f);
     }
     // Planning from j again is worth it with a fact that holds there, or
@@ -246,21 +242,14 @@ Loop::Pass Loop::runPass(std::optional<int> lengthBound) {
     abstract.insert(options_.startState->begin(), options_.startState->end());
   else
     abstract = initialState(problem_);
-  root.worlds = {options_.startWorld.value_or(scene::SceneState(lp_.scene))};
-  assumedAtRoot_.clear();
-  for (const std::string& f : carried_) {
+  for (const auto& [f, learnedIn] : carried_) {
     abstract.insert(f);
     root.learned.push_back(f);
     root.learnedAt[f] = 0;
-    const auto g = parseGroundStep(f);
-    const auto w = carriedWorld_.find(f);
-    const bool holds = g && g->args.size() == 2 && w != carriedWorld_.end() &&
-                       entityUnchanged(root.worlds.front(), w->second, g->args[0]) &&
-                       entityUnchanged(root.worlds.front(), w->second, g->args[1]);
-    if (!holds) assumedAtRoot_.push_back(f);
   }
   root.states = {abstract};
-  root.justLearned = carried_;
+  root.worlds = {options_.startWorld.value_or(scene::SceneState(lp_.scene))};
+  root.justLearned = root.learned;
   // The graph's open nodes, the most recent first (depth first: a learned
   // fact is followed before the alternatives it came from).
   std::vector<Node> open{std::move(root)};
