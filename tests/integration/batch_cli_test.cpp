@@ -13,6 +13,7 @@
 #include <set>
 #include <thread>
 
+#include "batch_results.hpp"
 #include "bounded_run.hpp"
 #include "cli_run.hpp"
 
@@ -35,20 +36,6 @@ void write(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
 }
 
-std::vector<json> results(const fs::path& out) {
-  std::vector<json> rs;
-  std::ifstream in(out / "results.jsonl");
-  std::string line;
-  while (std::getline(in, line)) rs.push_back(json::parse(line));  // throws on half a line
-  return rs;
-}
-
-std::map<std::string, json> byId(const std::vector<json>& rs) {
-  std::map<std::string, json> m;
-  for (const json& r : rs) m[r.at("id").get<std::string>()] = r;
-  return m;
-}
-
 BoundedRun tasp(const std::vector<std::string>& args, double killAfter = 300) {
   RunOptions o;
   o.killAfter = killAfter;
@@ -68,7 +55,7 @@ TEST(BatchRun, ShippedProjectsTimesSeedsTimesSettingsAllComplete) {
                           "time_limit: 120\noutput: out\n");
   const auto r = tasp({"batch", "run", (d / "b.yaml").string(), "-j", "2"});
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto rs = results(d / "out");
+  const auto rs = batchResults(d / "out");
   ASSERT_EQ(rs.size(), 12u);
   std::set<std::tuple<std::string, std::uint64_t, std::string>> combos;
   for (const json& x : rs) {
@@ -109,7 +96,7 @@ TEST(BatchRun, ShippedProjectsTimesSeedsTimesSettingsAllComplete) {
   const auto again = tasp({"batch", "run", (d / "b.yaml").string()});
   EXPECT_NE(again.code, 0);
   EXPECT_NE(again.err.find("--resume"), std::string::npos) << again.err;
-  EXPECT_EQ(results(d / "out").size(), 12u);
+  EXPECT_EQ(batchResults(d / "out").size(), 12u);
 }
 
 // A wrapper that injects faults into chosen runs of real projects: the
@@ -142,7 +129,7 @@ TEST(BatchRun, CrashHangAndBadProjectAreRecordedWhileTheOthersComplete) {
 
   const auto r = tasp({"batch", "run", (d / "b.yaml").string(), "-j", "2", "--allow-programs"});
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto rs = byId(results(d / "out"));
+  const auto rs = byId(batchResults(d / "out"));
   ASSERT_EQ(rs.size(), 6u);
   const json& crash = rs.at("002-obstacle-first-s2-m1");
   EXPECT_EQ(crash["status"], "crash");
@@ -181,7 +168,7 @@ TEST(BatchRun, MemoryLimitIsRecordedAsMemory) {
                           "memory_limit: 100\ntime_limit: 120\noutput: out\n");
   const auto r = tasp({"batch", "run", (d / "b.yaml").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto rs = results(d / "out");
+  const auto rs = batchResults(d / "out");
   ASSERT_EQ(rs.size(), 1u);
   EXPECT_EQ(rs[0]["status"], "memory") << rs[0].dump();
   EXPECT_EQ(rs[0]["exit_code"], 21);
@@ -210,7 +197,7 @@ TEST(BatchRun, ResumeAfterSigintFinishesWithoutRepeatingRuns) {
   };
   const auto stopped = runProgram(kTasp, {"batch", "run", (d / "b.yaml").string(), "-j", "1"}, o);
   EXPECT_EQ(stopped.code, 22) << stopped.err;
-  const auto first = results(d / "out");  // complete lines only, or this throws
+  const auto first = batchResults(d / "out");  // complete lines only, or this throws
   ASSERT_GE(first.size(), 2u);
   ASSERT_LT(first.size(), 12u) << "the batch must still have been running when stopped";
   EXPECT_TRUE(fs::is_empty(d / "out" / "runs")) << "nothing of the stopped run stays behind";
@@ -221,7 +208,7 @@ TEST(BatchRun, ResumeAfterSigintFinishesWithoutRepeatingRuns) {
 
   const auto resumed = tasp({"batch", "run", (d / "b.yaml").string(), "-j", "2", "--resume"});
   ASSERT_EQ(resumed.code, 0) << resumed.err;
-  const auto all = results(d / "out");
+  const auto all = batchResults(d / "out");
   EXPECT_EQ(all.size(), 12u) << "each run recorded once";
   std::set<std::string> ids;
   for (const json& x : all) ids.insert(x["id"]);
@@ -260,7 +247,7 @@ TEST(BatchRun, SlicesRunAtOnceIntoOneFolderAndASliceRunsOnlyOnce) {
   EXPECT_NE(wholeBatch.err.find("another `tasp batch run` is writing"), std::string::npos)
       << wholeBatch.err;
   EXPECT_EQ(otherSlice.code, 0) << otherSlice.err;
-  const auto rs = results(d / "out");
+  const auto rs = batchResults(d / "out");
   EXPECT_EQ(rs.size(), 6u);
   EXPECT_EQ(byId(rs).size(), 6u) << "each run once";
   for (const json& x : rs) EXPECT_EQ(x["status"], "ok") << x.dump();
@@ -278,7 +265,7 @@ TEST(BatchRun, SameSeedsGiveIdenticalPlans) {
   write(d / "b.yaml", body + "output: b\n");
   ASSERT_EQ(tasp({"batch", "run", (d / "a.yaml").string(), "-j", "2"}).code, 0);
   ASSERT_EQ(tasp({"batch", "run", (d / "b.yaml").string(), "-j", "1"}).code, 0);
-  const auto a = byId(results(d / "a")), b = byId(results(d / "b"));
+  const auto a = byId(batchResults(d / "a")), b = byId(batchResults(d / "b"));
   ASSERT_EQ(a.size(), 4u);
   ASSERT_EQ(b.size(), 4u);
   for (const auto& [id, x] : a) {
@@ -303,7 +290,7 @@ TEST(BatchRun, PddlTaskRunsAsSolveAndItsPlanValidates) {
                           "keep_plans: true\noutput: out\n");
   const auto r = tasp({"batch", "run", (d / "b.yaml").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto rs = results(d / "out");
+  const auto rs = batchResults(d / "out");
   ASSERT_EQ(rs.size(), 2u);
   for (const json& x : rs) {
     EXPECT_EQ(x["status"], "ok") << x.dump();

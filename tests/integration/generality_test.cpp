@@ -175,6 +175,28 @@ struct Grid {
   int columns, rows;
 };
 
+// A spot-rooms member with the eraser on a table and doors Spot opens with
+// it in hand (the board beside the entry door's swing), written under
+// `name`, planned with astar, the default task planner.
+struct HoldingMember {
+  tasp::testing::SpotRooms fam;
+  tasp::project::LoadedProject lp;
+};
+HoldingMember holdingMember(const std::string& name, Grid g, std::uint64_t seed, bool emptyChest) {
+  tasp::testing::SpotRoomsSpec spec;
+  spec.columns = g.columns;
+  spec.rows = g.rows;
+  spec.seed = seed;
+  spec.boardBesideDoor = true;
+  spec.eraserOnTable = true;
+  spec.opensDoorsHoldingThings = true;
+  spec.emptyChest = emptyChest;
+  HoldingMember m{tasp::testing::writeSpotRooms(scratch(name), spec, kProjects), {}};
+  m.lp = load(m.fam.project);
+  if (m.lp.project) m.lp.project->planner.taskPlanner = "astar";
+  return m;
+}
+
 // Spot in a grid of rooms. Whatever the grid and the doors' swings, the plan
 // is found and verified; where the goal room's entry door, open wide, lies
 // in front of the board, what is learned is that a door blocks the board,
@@ -233,17 +255,8 @@ TEST(Generality, TheDoorSpotStandsAtIsBlamedWhenItBlocksTheWayOut) {
       const std::string name = "table-" + std::to_string(g.columns) + "x" + std::to_string(g.rows) +
                                "-" + std::to_string(seed);
       SCOPED_TRACE(name);
-      tasp::testing::SpotRoomsSpec spec;
-      spec.columns = g.columns;
-      spec.rows = g.rows;
-      spec.seed = seed;
-      spec.boardBesideDoor = true;
-      spec.eraserOnTable = true;
-      spec.opensDoorsHoldingThings = true;
-      const auto fam = tasp::testing::writeSpotRooms(scratch(name), spec, kProjects);
-      auto lp = load(fam.project);
+      const auto [fam, lp] = holdingMember(name, g, seed, false);
       ASSERT_TRUE(lp.ok());
-      lp.project->planner.taskPlanner = "astar";
       const auto robot = lp.scene->findRobot(lp.project->robot);
       ASSERT_TRUE(robot);
       const auto r = planWith(lp, seed);
@@ -290,17 +303,8 @@ TEST(Generality, AnytimeOnlyProvesWhatItSearchedAndEveryPlanVerifies) {
   for (const std::uint64_t seed : kSeeds) {
     const std::string name = "anytime-2x2-" + std::to_string(seed);
     SCOPED_TRACE(name);
-    tasp::testing::SpotRoomsSpec spec;
-    spec.columns = 2;
-    spec.rows = 2;
-    spec.seed = seed;
-    spec.eraserOnTable = true;
-    spec.opensDoorsHoldingThings = true;
-    spec.emptyChest = true;
-    const auto fam = tasp::testing::writeSpotRooms(scratch(name), spec, kProjects);
-    auto lp = load(fam.project);
+    const auto [fam, lp] = holdingMember(name, Grid{2, 2}, seed, true);
     ASSERT_TRUE(lp.ok());
-    lp.project->planner.taskPlanner = "astar";
     tasp::tamp::PlanOptions o;
     o.seed = seed;
     o.anytime = true;

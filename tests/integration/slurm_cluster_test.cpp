@@ -22,6 +22,7 @@
 #include <set>
 #include <thread>
 
+#include "batch_results.hpp"
 #include "bounded_run.hpp"
 #include "cli_run.hpp"
 
@@ -74,20 +75,6 @@ pid_t pidFrom(const fs::path& pidFile) {
 }
 
 bool alive(pid_t pid) { return pid > 0 && ::kill(pid, 0) == 0; }
-
-std::vector<json> results(const fs::path& out) {
-  std::vector<json> rs;
-  std::ifstream in(out / "results.jsonl");
-  std::string line;
-  while (std::getline(in, line)) rs.push_back(json::parse(line));  // throws on half a line
-  return rs;
-}
-
-std::map<std::string, json> byId(const std::vector<json>& rs) {
-  std::map<std::string, json> m;
-  for (const json& r : rs) m[r.at("id").get<std::string>()] = r;
-  return m;
-}
 
 // The actions of a kept plan, as their text: "(pick c a)".
 std::vector<std::string> actions(const fs::path& out, const std::string& id) {
@@ -308,8 +295,8 @@ TEST_F(SlurmCluster, JobArrayResultsEqualALocalRunOfTheSameBatch) {
   const fs::path localFile = batchFile("local", "out-local");
   const auto local = tasp({"batch", "run", localFile.string(), "-j", "2"});
   ASSERT_EQ(local.code, 0) << local.err;
-  const auto viaSlurm = byId(results(out));
-  const auto here = byId(results(dir / "batch" / "out-local"));
+  const auto viaSlurm = byId(batchResults(out));
+  const auto here = byId(batchResults(dir / "batch" / "out-local"));
   ASSERT_EQ(viaSlurm.size(), 4u);
   ASSERT_EQ(here.size(), 4u);
   for (const auto& [id, h] : here) {
@@ -365,7 +352,7 @@ TEST_F(SlurmCluster, CancelledTasksAreShownAndResumeSubmitsOnlyTheMissingSlices)
   // Slice 0 done on this machine instead; --resume then submits slice 1 only.
   const auto slice0 = tasp({"batch", "run", file.string(), "--slice", "0/2", "--resume"});
   ASSERT_EQ(slice0.code, 0) << slice0.err;
-  EXPECT_EQ(results(out).size(), 2u);
+  EXPECT_EQ(batchResults(out).size(), 2u);
   ASSERT_EQ(tool(scontrol, {"update", "PartitionName=debug", "State=UP"}).code, 0);
   const auto resume = tasp({"batch", "slurm", file.string(), "--resume"});
   ASSERT_EQ(resume.code, 0) << resume.err;
@@ -378,7 +365,7 @@ TEST_F(SlurmCluster, CancelledTasksAreShownAndResumeSubmitsOnlyTheMissingSlices)
   const std::string second = jobs["jobs"][1]["job_id"].get<std::string>();
   EXPECT_NE(status.find("slurm job " + second), std::string::npos) << status;
   EXPECT_EQ(status.find("resumable"), std::string::npos) << status;
-  const auto rs = results(out);
+  const auto rs = batchResults(out);
   EXPECT_EQ(rs.size(), 4u) << "no run recorded twice";
   std::set<std::string> ids;
   for (const json& r : rs) {

@@ -782,6 +782,7 @@ TEST(ProjectDiagnostics, FurnitureChangeOfAnActionNoObjectFitsIsNotAnError) {
             "            e1 - item f1 - surface)\n"
             "  (:init (at spot home) (hand-empty spot) (on e1 f1))\n"
             "  (:goal (and (clean f1) (on e1 f1))))\n");
+  // A hinge value outside the door's limits: checked only where a door is.
   const std::string skill =
       "skills:\n"
       "  - name: OpenDoor\n"
@@ -789,21 +790,14 @@ TEST(ProjectDiagnostics, FurnitureChangeOfAnActionNoObjectFitsIsNotAnError) {
       "    parameters: [?r, ?d]\n"
       "    termination:\n"
       "      furniture:\n"
-      "        - {furniture: ?d, joint: hinge, value: 1}\n";
+      "        - {furniture: ?d, joint: hinge, value: 9}\n";
   LoadedProject r = dir.load(kHead + skill);
   for (const Diagnostic& d : r.diagnostics.all())
     EXPECT_EQ(d.message.find("no object that fits"), std::string::npos) << d.message;
   // The same skill with a door in the problem is checked as before: a value
   // outside the hinge's limits is still an error.
   MiniCopy withDoor;
-  LoadedProject checked = withDoor.load(kHead +
-                                        "skills:\n"
-                                        "  - name: OpenDoor\n"
-                                        "    action: open-door\n"
-                                        "    parameters: [?r, ?d]\n"
-                                        "    termination:\n"
-                                        "      furniture:\n"
-                                        "        - {furniture: ?d, joint: hinge, value: 9}\n");
+  LoadedProject checked = withDoor.load(kHead + skill);
   expectError(checked, 11, 48,
               "value 9 of joint `hinge` of furniture `d1` is outside its limits [0, 2]");
 }
