@@ -45,6 +45,7 @@
 #include <cstdio>
 
 #include "disk_change_watch.hpp"
+#include "problems_panel.hpp"
 #include "tasp/common/files.hpp"
 #include "tasp/motion/motion.hpp"
 #include "tasp/project/planner_options.hpp"
@@ -177,133 +178,6 @@ MainWindow::MainWindow(Mode mode, QWidget* parent) : QMainWindow(parent), mode_(
 
 MainWindow::~MainWindow() = default;
 
-QDockWidget* MainWindow::dock(const QString& title, const QString& objectName, QWidget* w,
-                              Qt::DockWidgetArea area) {
-  auto* d = new QDockWidget(title, this);
-  d->setObjectName(objectName);  // saveState() keys on it
-  d->setWidget(w);
-  addDockWidget(area, d);
-  return d;
-}
-
-void MainWindow::buildPanels() {
-  view_ = new widgets::SceneView(this);
-  view_->setMinimumSize(320, 240);
-  // The 3D view is a panel like the others (it can be moved, floated onto a
-  // second screen or closed), so the window has no central widget and the
-  // dock areas share all of it.
-  setDockNestingEnabled(true);
-  connect(view_, &widgets::SceneView::picked, this, [this](const QString& name) {
-    view_->setHighlighted(name.isEmpty() ? std::vector<std::string>{}
-                                         : std::vector<std::string>{name.toStdString()});
-    statusBar()->showMessage(name.isEmpty() ? tr("Nothing there") : tr("Picked %1").arg(name),
-                             4000);
-  });
-
-  tabs_ = new QTabWidget(this);
-  tabs_->setDocumentMode(true);
-  tabs_->setMovable(true);
-  projectTree_ = new QTreeWidget(this);
-  projectTree_->setHeaderLabels({tr("Project")});
-  connect(projectTree_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) {
-    const QString file = item->data(0, Qt::UserRole).toString();
-    if (!file.isEmpty()) {
-      if (auto* e = openEditor(file)) tabs_->setCurrentWidget(e);
-      return;
-    }
-    const QString part = item->data(0, Qt::UserRole + 1).toString();
-    if (!part.isEmpty()) view_->setHighlighted({part.toStdString()});
-  });
-  connect(projectTree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
-    if (!item) return;
-    const QString part = item->data(0, Qt::UserRole + 1).toString();
-    if (!part.isEmpty()) view_->setHighlighted({part.toStdString()});
-  });
-
-  settingsPanel_ = new QWidget(this);
-  auto* sv = new QVBoxLayout(settingsPanel_);
-  settingsForm_ = new QFormLayout;
-  sv->addLayout(settingsForm_);
-  auto* runRow = new QHBoxLayout;
-  auto* runButton = new QPushButton(tr("Run (F5)"), settingsPanel_);
-  auto* cancelButton = new QPushButton(tr("Cancel (Shift+F5)"), settingsPanel_);
-  runButton->setObjectName("runButton");
-  cancelButton->setObjectName("cancelButton");
-  connect(runButton, &QPushButton::clicked, this, [this] { run(); });
-  connect(cancelButton, &QPushButton::clicked, this, &MainWindow::cancelRun);
-  runRow->addWidget(runButton);
-  runRow->addWidget(cancelButton);
-  sv->addLayout(runRow);
-  sv->addStretch(1);
-  buildSettingsForm();
-
-  timeline_ = new widgets::Timeline(this);
-  connect(timeline_, &widgets::Timeline::timeChanged, this, &MainWindow::onTime);
-  inspector_ = new widgets::StateInspector(this);
-  connect(timeline_, &widgets::Timeline::actionChanged, inspector_,
-          &widgets::StateInspector::setAction);
-
-  auto* refinementPanel = new QSplitter(Qt::Vertical, this);
-  refinements_ = new widgets::RefinementTree(refinementPanel);
-  attemptDetails_ = new QTextBrowser(refinementPanel);
-  attemptDetails_->setOpenLinks(false);
-  connect(attemptDetails_, &QTextBrowser::anchorClicked, this, [this](const QUrl& url) {
-    // tasp-source:FILE#LINE:COL
-    const QString frag = url.fragment();
-    jumpTo(url.path(), frag.section(':', 0, 0).toInt(), frag.section(':', 1, 1).toInt());
-  });
-  connect(refinements_, &widgets::RefinementTree::attemptSelected, this, &MainWindow::showAttempt);
-
-  problems_ = new QTreeWidget(this);
-  problems_->setHeaderLabels({tr("Severity"), tr("Where"), tr("Message")});
-  problems_->setRootIsDecorated(false);
-  problems_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
-  connect(problems_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) {
-    jumpTo(item->data(0, Qt::UserRole).toString(), item->data(1, Qt::UserRole).toInt(),
-           item->data(2, Qt::UserRole).toInt());
-  });
-  log_ = new QPlainTextEdit(this);
-  log_->setReadOnly(true);
-  log_->setMaximumBlockCount(20000);
-
-  auto* dProject = dock(tr("Project"), "dock.project", projectTree_, Qt::LeftDockWidgetArea);
-  auto* dView = dock(tr("3D View"), "dock.view", view_, Qt::RightDockWidgetArea);
-  auto* dSettings = dock(tr("Planner"), "dock.planner", settingsPanel_, Qt::LeftDockWidgetArea);
-  auto* dEditors = dock(tr("Editors"), "dock.editors", tabs_, Qt::RightDockWidgetArea);
-  splitDockWidget(dView, dEditors, Qt::Horizontal);
-  auto* dInspector = dock(tr("State"), "dock.state", inspector_, Qt::RightDockWidgetArea);
-  auto* dTimeline = dock(tr("Timeline"), "dock.timeline", timeline_, Qt::BottomDockWidgetArea);
-  auto* dRefine =
-      dock(tr("Refinement"), "dock.refinement", refinementPanel, Qt::BottomDockWidgetArea);
-  auto* dProblems = dock(tr("Problems"), "dock.problems", problems_, Qt::BottomDockWidgetArea);
-  auto* dLog = dock(tr("Log"), "dock.log", log_, Qt::BottomDockWidgetArea);
-  tabifyDockWidget(dProject, dSettings);
-  dProject->raise();
-  tabifyDockWidget(dEditors, dInspector);
-  dEditors->raise();
-  tabifyDockWidget(dRefine, dProblems);
-  tabifyDockWidget(dProblems, dLog);
-  dRefine->raise();
-  // One bottom row: the timeline beside the refinement/problems/log tabs,
-  // so the 3D view keeps most of the window.
-  splitDockWidget(dTimeline, dRefine, Qt::Horizontal);
-  resizeDocks({dProject, dView, dEditors}, {240, 600, 440}, Qt::Horizontal);
-  resizeDocks({dTimeline, dRefine}, {720, 560}, Qt::Horizontal);
-  // Without a central widget nothing takes the slack: give the top row (the
-  // 3D view) the height, the bottom row what the timeline needs.
-  resizeDocks({dView, dEditors, dProject, dTimeline, dRefine}, {600, 600, 600, 200, 200},
-              Qt::Vertical);
-  panelsMenu_ = new QMenu(tr("&Panels"), this);
-  for (QDockWidget* d :
-       {dView, dProject, dSettings, dEditors, dInspector, dTimeline, dRefine, dProblems, dLog})
-    panelsMenu_->addAction(d->toggleViewAction());
-  buildAuthoring();
-  buildBatch();
-
-  statusRun_ = new QLabel(tr("Ready"), this);
-  statusBar()->addPermanentWidget(statusRun_, 1);
-}
-
 void MainWindow::buildActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&New Project..."), QKeySequence::New, this, &MainWindow::newProject);
@@ -428,6 +302,8 @@ void MainWindow::buildActions() {
     QSettings().setValue("window/dark", on);
   });
   view->addAction(tr("&Reset 3D View"), this, [this] { view_->resetView(); });
+  view->addAction(tr("Reset &Layout"), this, &MainWindow::resetLayout)
+      ->setObjectName("resetLayout");
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About TASP Studio"), this, [this] {
@@ -1061,18 +937,11 @@ void MainWindow::appendLog(const QString& line) {
 // -------------------------------------------------------------- problems
 
 void MainWindow::refreshProblems() {
-  problems_->clear();
+  problems_->clearEntries();
+  problems_->setProjectFolder(projectPath_.isEmpty() ? QString()
+                                                     : QFileInfo(projectPath_).absolutePath());
   auto add = [&](const QString& sev, const QString& file, int line, int col, const QString& msg) {
-    QString where = file;
-    if (line > 0) where += QString(":%1:%2").arg(line).arg(col);
-    auto* i = new QTreeWidgetItem(problems_, {sev, where, msg});
-    i->setData(0, Qt::UserRole, file);
-    i->setData(1, Qt::UserRole, line);
-    i->setData(2, Qt::UserRole, col);
-    i->setToolTip(2, msg);
-    i->setForeground(0, sev == "error"  ? QColor(210, 60, 60)
-                        : sev == "note" ? QColor(90, 150, 90)
-                                        : QColor(200, 150, 30));
+    problems_->add(sev, file, line, col, msg);
   };
   // Live diagnostics of the PDDL editors replace the loader's for their files.
   QStringList live;
@@ -1102,14 +971,7 @@ void MainWindow::refreshProblems() {
   }
 }
 
-QStringList MainWindow::problemLines() const {
-  QStringList out;
-  for (int i = 0; i < problems_->topLevelItemCount(); ++i) {
-    const auto* it = problems_->topLevelItem(i);
-    out << it->text(1) + ": " + it->text(0) + ": " + it->text(2);
-  }
-  return out;
-}
+QStringList MainWindow::problemLines() const { return problems_->lines(); }
 
 void MainWindow::jumpTo(const QString& file, int line, int col) {
   if (file.isEmpty()) return;
@@ -1459,20 +1321,6 @@ void MainWindow::showAttempt(int index) {
 
 // ----------------------------------------------------------------- batch
 
-void MainWindow::buildBatch() {
-  batchPanel_ = new widgets::BatchPanel(this);
-  auto* dBatch = dock(tr("Batch"), "dock.batch", batchPanel_, Qt::BottomDockWidgetArea);
-  if (auto* dLog = findChild<QDockWidget*>("dock.log")) tabifyDockWidget(dLog, dBatch);
-  if (auto* dRefine = findChild<QDockWidget*>("dock.refinement")) dRefine->raise();
-  panelsMenu_->addAction(dBatch->toggleViewAction());
-  connect(batchPanel_, &widgets::BatchPanel::statusMessage, this,
-          [this](const QString& text) { statusBar()->showMessage(text, 10000); });
-  connect(batchPanel_, &widgets::BatchPanel::planRequested, this,
-          [this](const QString& project, const QString& plan, const QString& id) {
-            openPlanFile(project, plan, tr("batch run %1").arg(id));
-          });
-}
-
 bool MainWindow::openPlanFile(const QString& projectFile, const QString& planFile,
                               const QString& label) {
   const QString wanted = QFileInfo(projectFile).canonicalFilePath();
@@ -1523,56 +1371,6 @@ bool MainWindow::openPlanFile(const QString& projectFile, const QString& planFil
 }
 
 // ------------------------------------------------------------- authoring
-
-void MainWindow::buildAuthoring() {
-  scenePanel_ = new widgets::ScenePanel(this);
-  envelopePanel_ = new widgets::EnvelopePanel(this);
-  auto* dScene = dock(tr("Scene"), "dock.scene", scenePanel_, Qt::LeftDockWidgetArea);
-  auto* dEnvelope = dock(tr("Envelope"), "dock.envelope", envelopePanel_, Qt::LeftDockWidgetArea);
-  if (auto* dProject = findChild<QDockWidget*>("dock.project")) {
-    tabifyDockWidget(dProject, dScene);
-    tabifyDockWidget(dScene, dEnvelope);
-    dProject->raise();
-  }
-  panelsMenu_->addAction(dScene->toggleViewAction());
-  panelsMenu_->addAction(dEnvelope->toggleViewAction());
-
-  authorTimer_ = new QTimer(this);
-  authorTimer_->setSingleShot(true);
-  authorTimer_->setInterval(300);
-  connect(authorTimer_, &QTimer::timeout, this, &MainWindow::reloadEditedDocuments);
-
-  // Selection: a click in 3D or a row of the project tree.
-  connect(view_, &widgets::SceneView::picked, this,
-          [this](const QString& name) { authoringSelect(name, {}); });
-  connect(projectTree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
-    if (!item) return;
-    const QString part = item->data(0, Qt::UserRole + 1).toString();
-    // Skill rows read "Name  (kind, action)" under "Skills".
-    const bool skill = item->parent() && item->parent()->text(0) == tr("Skills");
-    authoringSelect(part, skill ? item->text(0).section("  (", 0, 0) : QString());
-  });
-  // Live: the panel's state in 3D; committed: a text edit of the scene.
-  connect(scenePanel_, &widgets::ScenePanel::stateChanged, this, [this] {
-    if (scenePanel_->state()) view_->setState(*scenePanel_->state());
-  });
-  connect(scenePanel_, &widgets::ScenePanel::editRequested, this,
-          [this](const widgets::DocumentEdit& e) {
-            if (loaded_ && loaded_->project)
-              applyDocumentEdit(
-                  QString::fromStdString(loaded_->project->resolve(loaded_->project->sceneFile)),
-                  e);
-          });
-  connect(view_, &widgets::SceneView::poseDragged, this,
-          [this](const QString& name, double x, double y, double z, double roll, double pitch,
-                 double yaw, bool finished) {
-            scenePanel_->setPose(name, {scene::fromRpy(roll, pitch, yaw), {x, y, z}}, finished);
-          });
-  connect(envelopePanel_, &widgets::EnvelopePanel::overlaysChanged, this,
-          [this] { view_->setOverlays(envelopePanel_->overlays()); });
-  connect(envelopePanel_, &widgets::EnvelopePanel::editRequested, this,
-          [this](const widgets::DocumentEdit& e) { applyDocumentEdit(projectPath_, e); });
-}
 
 void MainWindow::resetAuthoring() {
   authorScene_ = loaded_ ? loaded_->scene : nullptr;

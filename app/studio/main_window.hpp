@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "problems_panel.hpp"
 #include "tasp/project/project.hpp"
 #include "tasp/scene/mesh.hpp"
 #include "tasp/scene/package_resolver.hpp"
@@ -50,6 +51,7 @@ struct DocumentEdit;
 namespace tasp::studio {
 
 class DiskChangeWatch;
+struct PanelSpec;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -108,6 +110,10 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] QPlainTextEdit* logPanel() const { return log_; }
   [[nodiscard]] QTabWidget* editorTabs() const { return tabs_; }
   [[nodiscard]] QMenu* panelsMenu() const { return panelsMenu_; }
+  // The dock of a panel of the table (panel_table.hpp) by its id, or null.
+  [[nodiscard]] QDockWidget* panelDock(const char* id) const;
+  // View > Reset Layout: every panel shown, docked where the table puts it.
+  void resetLayout();
   [[nodiscard]] QUndoStack* settingsUndo() const { return settingsUndo_; }
   // The editor of a file of the project (absolute path), or null.
   [[nodiscard]] QsciScintilla* editorFor(const QString& path) const;
@@ -175,9 +181,23 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildActions();
+  // The docks and the Panels menu from the panel table (panels.cpp).
+  friend const std::vector<PanelSpec>& panelTable();
   void buildPanels();
-  QDockWidget* dock(const QString& title, const QString& objectName, QWidget* w,
-                    Qt::DockWidgetArea area);
+  void connectPanels();
+  void applyDefaultLayout();
+  QWidget* makeSceneView();
+  QWidget* makeProjectTree();
+  QWidget* makePlannerPanel();
+  QWidget* makeEditorTabs();
+  QWidget* makeStateInspector();
+  QWidget* makeTimeline();
+  QWidget* makeRefinementPanel();
+  QWidget* makeProblemsPanel();
+  QWidget* makeLogPanel();
+  QWidget* makeScenePanel();
+  QWidget* makeEnvelopePanel();
+  QWidget* makeBatchPanel();
   void rebuildRecentMenu();
   void addRecent(const QString& path);
   void newProject();
@@ -207,8 +227,6 @@ class MainWindow : public QMainWindow {
   void appendLog(const QString& line);
   // A warning: a message box, or in scripted mode a line on stderr.
   void warn(const QString& title, const QString& text);
-  void buildAuthoring();  // the Scene and Envelope docks
-  void buildBatch();      // the Batch dock
   void resetAuthoring();  // after a project is opened
   void authoringSelect(const QString& part, const QString& skill);
 
@@ -245,7 +263,7 @@ class MainWindow : public QMainWindow {
   widgets::RefinementTree* refinements_ = nullptr;
   QTextBrowser* attemptDetails_ = nullptr;
   QTreeWidget* projectTree_ = nullptr;
-  QTreeWidget* problems_ = nullptr;
+  ProblemsPanel* problems_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   QWidget* settingsPanel_ = nullptr;

@@ -70,3 +70,7 @@ tasp_gui_test(NAME batch_panel_test SOURCES batch_panel_test.cpp LIBS tasp_studi
               tasp::report_plots)
 target_compile_definitions(batch_panel_test PRIVATE TASP_CLI="$<TARGET_FILE:tasp>")
 add_dependencies(batch_panel_test tasp)
+
+# The window's structure: the panel table and Reset Layout, the Problems
+# panel, the status bar, the welcome page and New Project.
+tasp_gui_test(NAME studio_shell_test SOURCES studio_shell_test.cpp LIBS tasp_studio_window)

@@ -21,6 +21,7 @@
 
 #include "image_compare.hpp"
 #include "main_window.hpp"
+#include "panel_table.hpp"
 #include "tasp/skills/envelope_geometry.hpp"
 #include "tasp/tamp/playback.hpp"
 #include "tasp/widgets/pddl_editor.hpp"
@@ -312,7 +313,14 @@ class StudioTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     const auto actions = w.panelsMenu()->actions();
-    QCOMPARE(actions.size(), 12);  // with the Batch panel (issue 19)
+    // One entry per row of the panel table, in its order, each its dock's.
+    const auto& table = tasp::studio::panelTable();
+    QCOMPARE(actions.size(), static_cast<int>(table.size()));
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      auto* d = w.panelDock(table[i].id);
+      QVERIFY2(d, table[i].id);
+      QCOMPARE(actions[static_cast<int>(i)], d->toggleViewAction());
+    }
     // The 3D view is a panel too: floated into its own window it still draws.
     QVERIFY(w.openProject(kProjects + "/panda-sussman/project.yaml"));
     auto* view = w.findChild<QDockWidget*>("dock.view");
