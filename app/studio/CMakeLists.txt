@@ -3,8 +3,11 @@
 file(GLOB TASP_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
 list(FILTER TASP_STUDIO_SOURCES EXCLUDE REGEX "/main\\.cpp$")
-add_library(tasp_studio_window STATIC ${TASP_STUDIO_SOURCES})
-set_target_properties(tasp_studio_window PROPERTIES AUTOMOC ON)
+# The icons, themes and welcome page (resources/, read as :/...), compiled
+# in; MainWindow registers them (Q_INIT_RESOURCE: this is a static library).
+add_library(tasp_studio_window STATIC ${TASP_STUDIO_SOURCES}
+                                      ${CMAKE_SOURCE_DIR}/resources/tasp_studio.qrc)
+set_target_properties(tasp_studio_window PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(tasp_studio_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tasp_studio_window SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR})
 target_link_libraries(tasp_studio_window PUBLIC tasp::widgets PRIVATE tasp_build_flags)

@@ -18,10 +18,14 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHeaderView>
+#include <QIcon>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMetaEnum>
 #include <QPlainTextEdit>
 #include <QProcess>
 #include <QPushButton>
@@ -63,6 +67,11 @@
 #include "tasp/widgets/scene_panel.hpp"
 #include "tasp/widgets/scene_view.hpp"
 #include "tasp/widgets/timeline.hpp"
+#include "welcome_page.hpp"
+
+// The resources (resources/tasp_studio.qrc) are compiled into this static
+// library; whoever links it registers them before they are read.
+static void initStudioResources() { Q_INIT_RESOURCE(tasp_studio); }
 
 namespace tasp::studio {
 
@@ -84,6 +93,22 @@ QString readAll(const QString& path, bool* ok = nullptr) {
   const bool opened = f.open(QIODevice::ReadOnly);
   if (ok) *ok = opened;
   return opened ? QString::fromUtf8(f.readAll()) : QString();
+}
+
+// A theme of resources/themes (NAME.json: QPalette colour roles by name and
+// their colours) over Fusion's standard palette.
+QPalette themePalette(const QString& name) {
+  QPalette p = QApplication::style()->standardPalette();
+  QFile f(":/themes/" + name + ".json");
+  if (!f.open(QIODevice::ReadOnly)) return p;
+  const QJsonObject roles = QJsonDocument::fromJson(f.readAll()).object();
+  const QMetaEnum names = QMetaEnum::fromType<QPalette::ColorRole>();
+  for (auto it = roles.begin(); it != roles.end(); ++it) {
+    bool known = false;
+    const int role = names.keyToValue(it.key().toLatin1().constData(), &known);
+    if (known) p.setColor(static_cast<QPalette::ColorRole>(role), QColor(it.value().toString()));
+  }
+  return p;
 }
 
 bool writeAll(const QString& path, const QString& text) {
@@ -137,6 +162,8 @@ class SettingCommand : public QUndoCommand {
 }  // namespace
 
 MainWindow::MainWindow(Mode mode, QWidget* parent) : QMainWindow(parent), mode_(mode) {
+  initStudioResources();
+  setWindowIcon(QIcon(":/icons/tasp-studio.svg"));
   setObjectName("TaspStudio");
   setWindowTitle("TASP Studio");
   resize(1400, 900);
@@ -173,14 +200,21 @@ MainWindow::MainWindow(Mode mode, QWidget* parent) : QMainWindow(parent), mode_(
     setDarkTheme(st.value("window/dark", false).toBool());
   }
   rebuildRecentMenu();
+  raiseStartPanel();
   updateTitle();
+}
+
+void MainWindow::raiseStartPanel() {
+  // The welcome page while nothing is open, the 3D view once something is.
+  if (QDockWidget* d = panelDock(loaded_ ? "view" : "welcome")) d->raise();
 }
 
 MainWindow::~MainWindow() = default;
 
 void MainWindow::buildActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("&New Project..."), QKeySequence::New, this, &MainWindow::newProject);
+  file->addAction(tr("&New Project..."), QKeySequence::New, this, &MainWindow::newProject)
+      ->setObjectName("newProject");
   file->addAction(tr("New Project from &Robot..."), this, &MainWindow::newProjectFromRobot)
       ->setObjectName("newProjectFromRobot");
   file->addAction(tr("&Open..."), QKeySequence::Open, this, &MainWindow::openDialog);
@@ -318,24 +352,7 @@ void MainWindow::setDarkTheme(bool dark) {
   dark_ = dark;
   if (darkAction_ && darkAction_->isChecked() != dark) darkAction_->setChecked(dark);
   QApplication::setStyle(QStyleFactory::create("Fusion"));
-  QPalette p;
-  if (dark) {
-    p.setColor(QPalette::Window, QColor(45, 45, 48));
-    p.setColor(QPalette::WindowText, QColor(220, 220, 220));
-    p.setColor(QPalette::Base, QColor(30, 30, 30));
-    p.setColor(QPalette::AlternateBase, QColor(45, 45, 48));
-    p.setColor(QPalette::Text, QColor(220, 220, 220));
-    p.setColor(QPalette::Button, QColor(55, 55, 58));
-    p.setColor(QPalette::ButtonText, QColor(220, 220, 220));
-    p.setColor(QPalette::Highlight, QColor(38, 79, 120));
-    p.setColor(QPalette::HighlightedText, Qt::white);
-    p.setColor(QPalette::ToolTipBase, QColor(60, 60, 60));
-    p.setColor(QPalette::ToolTipText, QColor(230, 230, 230));
-    p.setColor(QPalette::Mid, QColor(80, 80, 80));
-  } else {
-    p = QApplication::style()->standardPalette();
-  }
-  QApplication::setPalette(p);
+  QApplication::setPalette(themePalette(dark ? "dark" : "light"));
   for (auto& [path, e] : editors_)
     if (auto* pe = qobject_cast<widgets::PddlEditor*>(e.data())) pe->setDarkTheme(dark);
 }
@@ -355,6 +372,7 @@ void MainWindow::rebuildRecentMenu() {
     rebuildRecentMenu();
   });
   clear->setEnabled(!recent.isEmpty());
+  if (welcome_) welcome_->setRecent(recent);
 }
 
 void MainWindow::addRecent(const QString& path) {
@@ -414,6 +432,7 @@ bool MainWindow::openRobot(const widgets::RobotSource& source) {
   inspector_->setPlan(nullptr);
   refinements_->setLog(nullptr);
   view_->setScene(loaded_->scene);
+  raiseStartPanel();
   fillProjectTree();
   resetAuthoring();
   refreshProblems();
@@ -437,29 +456,32 @@ void MainWindow::newProjectFromRobot() {
     openProject(dialog.projectFile());
 }
 
+std::optional<widgets::RobotSource> MainWindow::shippedRobot() const {
+  const scene::PackageResolver packages = packageResolver();
+  const auto urdf = packages.resolve("package://panda_description/urdf/panda.urdf", "");
+  if (!urdf.ok()) return std::nullopt;
+  widgets::RobotSource source;
+  source.urdf = QString::fromStdString(urdf.path);
+  if (const auto srdf = packages.resolve("package://panda_moveit_config/config/panda.srdf", "");
+      srdf.ok())
+    source.srdf = QString::fromStdString(srdf.path);
+  return source;
+}
+
 void MainWindow::newProject() {
   if (!maybeSave()) return;
-  const QString dir = QFileDialog::getExistingDirectory(this, tr("New Project in Folder"));
-  if (dir.isEmpty()) return;
-  const QDir d(dir);
-  if (d.exists("project.yaml")) {
-    QMessageBox::warning(this, tr("New Project"),
-                         tr("%1 already has a project.yaml; open it instead.").arg(dir));
-    return;
+  // The same dialog as New Project from Robot, started on the Panda shipped
+  // in projects/models (another URDF can be picked in it): what it writes
+  // loads and plans (project::writeRobotProject: a table, a box on it, a
+  // Pick skill, domain and problem).
+  widgets::RobotProjectDialog dialog(packageResolver(), meshes_, this);
+  dialog.setWindowTitle(tr("New Project"));
+  if (const auto source = shippedRobot()) {
+    dialog.sourceForm()->setSource(*source);
+    dialog.loadRobot();
   }
-  // A skeleton that loads: the user fills in the scene and the skills, and
-  // Problems says what is missing as they go.
-  writeAll(d.filePath("domain.pddl"),
-           "(define (domain new-domain)\n  (:requirements :strips :typing)\n  (:types place)\n"
-           "  (:predicates (at ?p - place))\n  (:action go\n    :parameters (?from ?to - place)\n"
-           "    :precondition (at ?from)\n    :effect (and (not (at ?from)) (at ?to))))\n");
-  writeAll(d.filePath("problem.pddl"),
-           "(define (problem new-problem)\n  (:domain new-domain)\n  (:objects a b - place)\n"
-           "  (:init (at a))\n  (:goal (at b)))\n");
-  writeAll(d.filePath("project.yaml"),
-           "# TASP project (docs/project-format.md)\ndomain: domain.pddl\nproblem: "
-           "problem.pddl\nscene: scene.yaml\nrobot: robot\nskills: []\n");
-  openProject(d.filePath("project.yaml"));
+  if (dialog.exec() == QDialog::Accepted && !dialog.projectFile().isEmpty())
+    openProject(dialog.projectFile());
 }
 
 QsciScintilla* MainWindow::editorFor(const QString& path) const {
@@ -604,6 +626,7 @@ bool MainWindow::openProject(const QString& pathIn) {
   if (auto* d = domainEditor()) tabs_->setCurrentWidget(d);
   view_->setScene(loaded_->scene);
   view_->setHighlighted({});
+  raiseStartPanel();
   fillProjectTree();
   resetAuthoring();
   refreshProblems();

@@ -51,6 +51,7 @@ struct DocumentEdit;
 namespace tasp::studio {
 
 class DiskChangeWatch;
+class WelcomePage;
 struct PanelSpec;
 
 class MainWindow : public QMainWindow {
@@ -73,6 +74,10 @@ class MainWindow : public QMainWindow {
   bool openRobot(const widgets::RobotSource& source);
   // File > New Project from Robot: the dialog, then the project it wrote.
   void newProjectFromRobot();
+  // File > New Project: the same dialog on the Panda shipped in
+  // projects/models (shippedRobot), then the project it wrote.
+  void newProject();
+  [[nodiscard]] std::optional<widgets::RobotSource> shippedRobot() const;
   // Folders searched first for ROS packages (`tasp-studio --package-path`),
   // before the project's `packages:` and the environment's.
   void setPackagePaths(const QStringList& folders) { packagePaths_ = folders; }
@@ -112,6 +117,10 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] QMenu* panelsMenu() const { return panelsMenu_; }
   // The dock of a panel of the table (panel_table.hpp) by its id, or null.
   [[nodiscard]] QDockWidget* panelDock(const char* id) const;
+  // The welcome page (shown while no project is open) and the folder of
+  // the shipped examples it lists ("" when not found).
+  [[nodiscard]] WelcomePage* welcomePage() const { return welcome_; }
+  [[nodiscard]] QString examplesFolder() const;
   // View > Reset Layout: every panel shown, docked where the table puts it.
   void resetLayout();
   [[nodiscard]] QUndoStack* settingsUndo() const { return settingsUndo_; }
@@ -198,9 +207,10 @@ class MainWindow : public QMainWindow {
   QWidget* makeScenePanel();
   QWidget* makeEnvelopePanel();
   QWidget* makeBatchPanel();
+  QWidget* makeWelcomePage();
+  void raiseStartPanel();
   void rebuildRecentMenu();
   void addRecent(const QString& path);
-  void newProject();
   void openDialog();
   bool saveCurrent();
   bool saveCurrentAs();
@@ -256,6 +266,7 @@ class MainWindow : public QMainWindow {
   widgets::ScenePanel* scenePanel_ = nullptr;
   widgets::EnvelopePanel* envelopePanel_ = nullptr;
   widgets::BatchPanel* batchPanel_ = nullptr;
+  WelcomePage* welcome_ = nullptr;
   QTimer* authorTimer_ = nullptr;                    // debounces reloads after document edits
   std::shared_ptr<const scene::Scene> authorScene_;  // the scene editor's text, loaded
   widgets::PlanRunner* runner_ = nullptr;

@@ -4,6 +4,7 @@
 #include <Qsci/qsciscintilla.h>
 
 #include <QDockWidget>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -28,6 +29,7 @@
 #include "tasp/widgets/scene_panel.hpp"
 #include "tasp/widgets/scene_view.hpp"
 #include "tasp/widgets/timeline.hpp"
+#include "welcome_page.hpp"
 
 namespace tasp::studio {
 
@@ -195,6 +197,7 @@ void MainWindow::resetLayout() {
   for (const PanelSpec& p : panelTable()) panelDock(p.id)->show();
   for (const PanelSpec& p : panelTable())
     if (p.raised) panelDock(p.id)->raise();
+  raiseStartPanel();
 }
 
 // ------------------------------------------------------------ the panels
@@ -310,6 +313,25 @@ QWidget* MainWindow::makeBatchPanel() {
             openPlanFile(project, plan, tr("batch run %1").arg(id));
           });
   return batchPanel_;
+}
+
+QWidget* MainWindow::makeWelcomePage() {
+  welcome_ = new WelcomePage(this);
+  welcome_->setExamplesFolder(examplesFolder());
+  connect(welcome_, &WelcomePage::openRequested, this, [this](const QString& project) {
+    if (maybeSave()) openProject(project);
+  });
+  connect(welcome_, &WelcomePage::newProjectRequested, this, &MainWindow::newProject);
+  connect(welcome_, &WelcomePage::openDialogRequested, this, &MainWindow::openDialog);
+  return welcome_;
+}
+
+QString MainWindow::examplesFolder() const {
+  // The shipped models are the package tasp_models in projects/models; the
+  // examples are the folders beside it.
+  const auto models = packageResolver().findPackage("tasp_models");
+  if (!models.ok()) return {};
+  return QFileInfo(QString::fromStdString(models.path)).absolutePath();
 }
 
 // Connections between panels, made once all of them exist.
