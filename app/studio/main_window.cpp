@@ -458,11 +458,13 @@ void MainWindow::newProjectFromRobot() {
 
 std::optional<widgets::RobotSource> MainWindow::shippedRobot() const {
   const scene::PackageResolver packages = packageResolver();
-  const auto urdf = packages.resolve("package://panda_description/urdf/panda.urdf", "");
+  const auto urdf =
+      packages.resolve("package://moveit_resources_panda_description/urdf/panda.urdf", "");
   if (!urdf.ok()) return std::nullopt;
   widgets::RobotSource source;
   source.urdf = QString::fromStdString(urdf.path);
-  if (const auto srdf = packages.resolve("package://panda_moveit_config/config/panda.srdf", "");
+  if (const auto srdf =
+          packages.resolve("package://moveit_resources_panda_moveit_config/config/panda.srdf", "");
       srdf.ok())
     source.srdf = QString::fromStdString(srdf.path);
   return source;
