@@ -87,19 +87,22 @@ void MainWindow::buildPanels() {
 void MainWindow::applyDefaultLayout() {
   QList<QDockWidget*> sized;
   QList<int> widths, heights;
+  // Splits first, tabs after: a dock split beside one that is already in a
+  // tab group would be tabbed into that group instead (QMainWindow).
   for (const PanelSpec& p : panelTable()) {
     QDockWidget* d = panelDock(p.id);
-    QDockWidget* beside = p.beside ? panelDock(p.beside) : nullptr;
     addDockWidget(p.area, d);
-    if (beside && p.placement == PanelSpec::Placement::TabbedWith) tabifyDockWidget(beside, d);
-    if (beside && p.placement == PanelSpec::Placement::RightOf)
-      splitDockWidget(beside, d, Qt::Horizontal);
+    if (p.beside && p.placement == PanelSpec::Placement::RightOf)
+      splitDockWidget(panelDock(p.beside), d, Qt::Horizontal);
     if (!p.size.isEmpty()) {
       sized << d;
       widths << p.size.width();
       heights << p.size.height();
     }
   }
+  for (const PanelSpec& p : panelTable())
+    if (p.beside && p.placement == PanelSpec::Placement::TabbedWith)
+      tabifyDockWidget(panelDock(p.beside), panelDock(p.id));
   for (const PanelSpec& p : panelTable())
     if (p.raised) panelDock(p.id)->raise();
   resizeDocks(sized, widths, Qt::Horizontal);
