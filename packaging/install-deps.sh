@@ -18,6 +18,7 @@ packages=(
   libassimp-dev               # STL / COLLADA / OBJ meshes
   libeigen3-dev               # linear algebra (kept out of public headers)
   libfcl-dev libccd-dev       # collision and distance queries
+  libqhull-dev                # convex hulls: the collision proxies of meshes (issue 17, qhull_r)
   libompl-dev                 # sampling-based motion planning
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev  # OMPL 1.5.2 needs these explicitly
   libyaml-cpp-dev             # scene and project files (YAML)

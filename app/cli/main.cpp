@@ -263,6 +263,11 @@ int main(int argc, char** argv) {
   planCmd->add_flag("--anytime", po.anytime,
                     "After the first refined plan, look for ones with fewer actions until none "
                     "exists or the time limit is reached; --out is rewritten on every better plan");
+  planCmd
+      ->add_option("--geometry", po.geometry,
+                   "Collision geometry while planning: proxy (default; meshes first tested on "
+                   "their convex hulls, the same answers faster) or exact (the meshes alone)")
+      ->check(CLI::IsMember({"proxy", "exact"}));
   planCmd->add_option("--set", po.sets,
                       "Override a planner setting of the project, KEY=VALUE (repeatable; keys as "
                       "in the project file's planner: mapping, e.g. task_planner=bfws)");

@@ -228,6 +228,7 @@ int runPlan(const PlanCommandOptions& o, const StopToken& stop) {
   po.seed = o.seed;
   if (o.noFailureReasoning) po.failureReasoning = false;
   if (o.anytime) po.anytime = true;
+  po.exactGeometry = o.geometry == "exact";
   if (o.verbose)
     po.progress = [](const ProgressEvent& e) {
       std::cerr << "[" << e.kind << "] " << e.message << "\n";

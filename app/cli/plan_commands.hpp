@@ -15,7 +15,8 @@ struct PlanCommandOptions {
   std::optional<std::uint64_t> seed;  // overrides planner.seed
   std::string outDir;                 // plan.json, log.json, plan.txt
   bool noFailureReasoning = false;
-  bool anytime = false;  // keep improving until the time limit (planner.anytime)
+  bool anytime = false;            // keep improving until the time limit (planner.anytime)
+  std::string geometry = "proxy";  // --geometry proxy|exact (tamp::PlanOptions::exactGeometry)
   bool check = true;     // verify the written plan with the independent verifier (core/verify)
   bool verbose = false;  // progress events on stderr
   std::vector<std::string> packagePaths;  // --package-path, in order

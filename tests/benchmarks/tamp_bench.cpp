@@ -4,6 +4,7 @@
 //       [--scaling-seeds K] [--rooms A..B] [--no-projects] [--no-scaling]
 //       [--keep-family DIR] [--no-sampling] [--sample-hz HZ] [--time-limit S]
 //       [--family-seeds K] [--no-families] [--task-planners gbfs,eager-gbfs,...]
+//       [--geometry proxy|exact|both]
 //
 // 1. Every shipped project (TASP_PROJECTS/*/project.yaml, found at run time)
 //    planned with seeds 1..N: success rate, total planning time (median, min,
@@ -12,6 +13,10 @@
 // 2. Scaling: the Spot erase-board problem generated with N rooms in a row
 //    (docs/benchmarks.md describes the family), checked like
 //    `tasp project check` does, then planned with K seeds per N.
+//    With --geometry both, the shipped projects are planned twice per seed,
+//    on the exact geometry and with the collision proxies, side by side:
+//    both medians, their ratio, and on how many seeds the two gave the same
+//    refined plan and the same attempts (they should on all).
 // 3. Generated families (tests/support/project_families.hpp): spot-rooms
 //    grids and tabletop obstacle layouts, members 1..K (the member's seed is
 //    also the planner's): success rate, time, length, task plans (replans),
@@ -47,6 +52,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -301,14 +307,16 @@ double cpuSeconds() {
 }
 double gWallSum = 0, gCpuSum = 0;  // over every tamp::plan call
 
-double gTimeLimit = 0;  // --time-limit: seconds per run on top of the project's, 0 = none
+double gTimeLimit = 0;        // --time-limit: seconds per run on top of the project's, 0 = none
+bool gExactGeometry = false;  // --geometry exact: PlanOptions::exactGeometry for every run
 
 // `result`, when given, receives the plan result (the family table checks
 // what was learned).
 Run planOnce(const project::LoadedProject& lp, std::uint64_t seed,
-             tamp::PlanResult* result = nullptr) {
+             tamp::PlanResult* result = nullptr, std::optional<bool> exactGeometry = {}) {
   tamp::PlanOptions po;
   po.seed = seed;
+  po.exactGeometry = exactGeometry.value_or(gExactGeometry);
   if (gTimeLimit > 0) po.budget = Budget::seconds(gTimeLimit);
   const std::uint64_t t0 = sampler::gTotal.load(), s0 = sampler::gSetup.load(),
                       c0 = sampler::gCollision.load();
@@ -486,6 +494,68 @@ void projectTable(int seeds, const std::string& only) {
   if (!notes.empty()) {
     std::printf("\n");
     for (const auto& n : notes) std::printf("%s\n", n.c_str());
+  }
+}
+
+// ---------------------------------------------- exact vs proxy geometry
+// Every shipped project planned per seed on the exact geometry, then with
+// the proxies (alternating, so both see the same machine load).
+void geometryTable(int seeds, const std::string& only) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(kProjects, ec)) {
+    const fs::path p = e.path() / "project.yaml";
+    if (e.is_directory() && fs::exists(p)) files.push_back(p);
+  }
+  std::sort(files.begin(), files.end());
+  if (!only.empty())
+    std::erase_if(files, [&](const fs::path& p) { return p.parent_path().filename() != only; });
+  std::printf("\n## Exact geometry vs collision proxies, seeds 1..%d\n\n", seeds);
+  std::printf(
+      "Median Timings.total and setup (tamp::plan wall time outside it: building the world) in\n"
+      "seconds; ratio = exact / proxy (above 1: the proxies are faster); same = seeds whose two\n"
+      "runs gave the same refined plan (tasp.refined-plan JSON) and the same attempts.\n\n");
+  std::printf("| %-24s | %7s | %7s | %7s | %7s | %6s | %7s | %7s | %6s |\n", "project", "solved",
+              "solved", "exact", "proxy", "ratio", "setup", "setup", "same");
+  std::printf("| %-24s | %7s | %7s | %7s | %7s | %6s | %7s | %7s | %6s |\n", "", "exact", "proxy",
+              "median", "median", "", "exact", "proxy", "");
+  std::printf(
+      "|--------------------------|---------|---------|---------|---------|--------|---------|"
+      "---------|--------|\n");
+  for (const fs::path& file : files) {
+    const std::string name = file.parent_path().filename().string();
+    scene::MeshCache meshes;
+    const project::LoadedProject lp = project::loadProject(file.string(), meshes);
+    if (!lp.ok()) {
+      std::printf("| %-24s | no load |\n", name.c_str());
+      continue;
+    }
+    std::vector<Run> exact, proxy;
+    int same = 0;
+    for (int s = 1; s <= seeds; ++s) {
+      tamp::PlanResult re, rp;
+      exact.push_back(planOnce(lp, static_cast<std::uint64_t>(s), &re, true));
+      proxy.push_back(planOnce(lp, static_cast<std::uint64_t>(s), &rp, false));
+      const bool plansEqual =
+          re.plan && rp.plan ? tamp::refinedPlanJson(*re.plan) == tamp::refinedPlanJson(*rp.plan)
+                             : !re.plan && !rp.plan;
+      if (plansEqual && re.log.attempts.size() == rp.log.attempts.size()) ++same;
+      std::fprintf(stderr, "%s seed %d: exact %s %.3f s, proxy %s %.3f s%s\n", name.c_str(), s,
+                   tamp::toString(exact.back().status), exact.back().timings.total,
+                   tamp::toString(proxy.back().status), proxy.back().timings.total,
+                   plansEqual ? "" : " (plans differ)");
+    }
+    const Summary e = summarize(exact), p = summarize(proxy);
+    const auto solved = [](const Summary& m) {
+      return std::to_string(m.solved) + "/" + std::to_string(m.runs);
+    };
+    std::printf("| %-24s | %7s | %7s | %7s | %7s | %6s | %7s | %7s | %6s |\n", name.c_str(),
+                solved(e).c_str(), solved(p).c_str(), num(e.totalMed).c_str(),
+                num(p.totalMed).c_str(),
+                num(p.totalMed > 0 ? e.totalMed / p.totalMed : std::nan(""), "%.2f").c_str(),
+                num(e.setupMed).c_str(), num(p.setupMed).c_str(),
+                (std::to_string(same) + "/" + std::to_string(seeds)).c_str());
+    std::fflush(stdout);
   }
 }
 
@@ -866,7 +936,7 @@ void familyTable(int members) {
                "usage: %s [--seeds N] [--project NAME] [--scaling-seeds K] [--rooms A..B]\n"
                "          [--no-projects] [--no-scaling] [--keep-family DIR] [--no-sampling]\n"
                "          [--sample-hz HZ] [--time-limit S] [--family-seeds K] [--no-families]\n"
-               "          [--task-planners gbfs,eager-gbfs,...]\n"
+               "          [--task-planners gbfs,eager-gbfs,...] [--geometry proxy|exact|both]\n"
                "  --seeds N          seeds 1..N per shipped project (default 20)\n"
                "  --project NAME     only projects/NAME\n"
                "  --scaling-seeds K  seeds 1..K per family member (default 5)\n"
@@ -878,7 +948,9 @@ void familyTable(int members) {
                "  --family-seeds K   members 1..K per generated family (default 5)\n"
                "  --no-families      do not run the generated families\n"
                "  --task-planners L  also plan every project and family member 1..K with each\n"
-               "                     task planner of the comma-separated list L (seed 1)\n",
+               "                     task planner of the comma-separated list L (seed 1)\n"
+               "  --geometry G       proxy (default) or exact collision geometry for every\n"
+               "                     run; both: the shipped projects with each, side by side\n",
                argv0);
   std::exit(code);
 }
@@ -988,7 +1060,7 @@ int main(int argc, char** argv) {
   bool families = true;
   std::vector<std::string> taskPlanners;
   double hz = 1000;
-  bool projects = true, scaling = true;
+  bool projects = true, scaling = true, compareGeometry = false;
   std::string only, keep;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -1028,6 +1100,11 @@ int main(int argc, char** argv) {
       std::stringstream list(value());
       for (std::string p; std::getline(list, p, ',');)
         if (!p.empty()) taskPlanners.push_back(p);
+    } else if (a == "--geometry") {
+      const std::string g = value();
+      if (g != "proxy" && g != "exact" && g != "both") usage(argv[0], 2);
+      gExactGeometry = g == "exact";
+      compareGeometry = g == "both";
     } else if (a == "--no-sampling") {
       hz = 0;
     } else if (a == "--sample-hz") {
@@ -1062,7 +1139,8 @@ int main(int argc, char** argv) {
 
   sampler::start(hz);
   std::printf("collision share: %s\n", sampler::gStatus.c_str());
-  if (projects) projectTable(seeds, only);
+  if (projects && compareGeometry) geometryTable(seeds, only);
+  if (projects && !compareGeometry) projectTable(seeds, only);
   if (scaling) scalingTable(scalingSeeds, minRooms, maxRooms, keep);
   if (families) familyTable(familySeeds);
   if (!taskPlanners.empty()) taskPlannerTable(taskPlanners, familySeeds);

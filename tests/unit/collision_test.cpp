@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "scene_fixtures.hpp"
+#include "tasp/collision/bisection_order.hpp"
 #include "tasp/collision/collision.hpp"
 
 using namespace tasp;
@@ -822,4 +823,52 @@ TEST(Collision, HeldObjectAgainstTheRobotsStillLinksInARestrictedMotionCheck) {
   const auto m = world.checkMotion(st, 0, std::vector<int>{a}, {{-2.0}, {0.0}}, all(), 0.02);
   EXPECT_FALSE(m.valid);
   EXPECT_NEAR(m.configuration[a], -0.2, 0.021);  // the faces meet at x = -0.2
+}
+
+TEST(MotionCheckOrder, BisectionOrderVisitsEveryInteriorStateOnceMiddleFirst) {
+  for (std::size_t steps = 0; steps <= 130; ++steps) {
+    const auto order = collision::bisectionOrder(steps);
+    std::vector<std::size_t> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<std::size_t> interior;
+    for (std::size_t i = 1; i < steps; ++i) interior.push_back(i);
+    EXPECT_EQ(sorted, interior) << steps;
+    if (steps >= 2) EXPECT_EQ(order.front(), steps / 2) << steps;
+  }
+}
+
+// motionValid answers like checkMotion on random motions of both iiwa arms
+// over the table (many through it), and where checkMotion reports a failure
+// the configuration it names is in collision.
+TEST(MotionCheckOrder, MotionValidAnswersLikeTheOrderedSweepOnRandomMotions) {
+  auto s = dualIiwaAtTable();
+  CollisionWorld world(s);
+  const SceneState st(s);
+  const auto& model = *s->robots[0].model;
+  std::vector<int> vars;
+  for (std::size_t v = 0; v < model.variables().size(); ++v)
+    if (model.variables()[v].name.find("finger") == std::string::npos)
+      vars.push_back(static_cast<int>(v));
+  std::mt19937_64 rng(5);
+  std::size_t valid = 0, invalid = 0;
+  for (int i = 0; i < 120; ++i) {
+    std::vector<std::vector<double>> waypoints(2 + i % 3, std::vector<double>(vars.size()));
+    for (auto& w : waypoints)
+      for (std::size_t k = 0; k < vars.size(); ++k) {
+        const auto& var = model.variables()[static_cast<std::size_t>(vars[k])];
+        w[k] = std::uniform_real_distribution<double>(var.lower, var.upper)(rng) * 0.6;
+      }
+    const auto sweep = world.checkMotion(st, 0, vars, waypoints, all(), 0.05);
+    EXPECT_EQ(world.motionValid(st, 0, vars, waypoints, all(), 0.05), sweep.valid) << i;
+    if (sweep.valid) {
+      ++valid;
+      continue;
+    }
+    ++invalid;
+    SceneState at = st;
+    at.setConfiguration(0, sweep.configuration);
+    EXPECT_TRUE(world.check(at, all()).collision) << i;
+  }
+  EXPECT_GT(valid, 10u);
+  EXPECT_GT(invalid, 10u);
 }

@@ -19,6 +19,9 @@ struct Element {
   BodyId body;
   scene::Transform origin;  // in the link or object frame
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  // Geometry::Proxy: the mesh's conservative proxy (mesh_proxy.hpp); null
+  // for primitives (they are their own proxy) and meshes without volume.
+  std::shared_ptr<const fcl::CollisionGeometryd> proxy;
 };
 
 struct CollisionWorld::Impl {

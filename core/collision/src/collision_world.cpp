@@ -19,6 +19,8 @@
 #include <set>
 
 #include "collision_impl.hpp"
+#include "mesh_proxy.hpp"
+#include "tasp/collision/bisection_order.hpp"
 
 namespace tasp::collision {
 
@@ -120,6 +122,11 @@ CollisionWorld::Impl::Impl(std::shared_ptr<const scene::Scene> sceneIn, Options 
   std::map<std::pair<const scene::TriangleMesh*, std::array<double, 3>>,
            std::shared_ptr<fcl::CollisionGeometryd>>
       meshCache;
+  auto proxyOf = [&](const scene::Shape& shape) -> std::shared_ptr<const fcl::CollisionGeometryd> {
+    const auto* m = std::get_if<scene::MeshShape>(&shape);
+    if (options.geometry != Geometry::Proxy || !m || !m->mesh) return nullptr;
+    return meshProxy(*m->mesh, m->scale);
+  };
   robotElements.resize(scene->robots.size());
   objectElements.resize(scene->objects.size());
   for (std::size_t r = 0; r < scene->robots.size(); ++r) {
@@ -131,6 +138,7 @@ CollisionWorld::Impl::Impl(std::shared_ptr<const scene::Scene> sceneIn, Options 
         e.body = {BodyId::Kind::RobotLink, static_cast<int>(r), static_cast<int>(l)};
         e.origin = g.origin;
         e.geometry = makeGeometry(g.shape, meshCache);
+        e.proxy = proxyOf(g.shape);
         const int idx = static_cast<int>(elements.size());
         elements.push_back(std::move(e));
         robotElements[r].push_back(idx);
@@ -158,6 +166,7 @@ CollisionWorld::Impl::Impl(std::shared_ptr<const scene::Scene> sceneIn, Options 
       e.body = {BodyId::Kind::Object, static_cast<int>(o), -1};
       e.origin = g.origin;
       e.geometry = makeGeometry(g.shape, meshCache);
+      e.proxy = proxyOf(g.shape);
       objectElements[o].push_back(static_cast<int>(elements.size()));
       elements.push_back(std::move(e));
     }
@@ -295,6 +304,17 @@ static bool testPair(QueryFrame& f, int a, int b) {
     return false;
   }
   const bool depth = f.query->computePenetration;
+  const Element& ea = w.elements[static_cast<std::size_t>(a)];
+  const Element& eb = w.elements[static_cast<std::size_t>(b)];
+  if (ea.proxy || eb.proxy) {
+    // The proxies enclose the geometry: when they are apart, so is the pair.
+    const fcl::CollisionGeometryd* ga = ea.proxy ? ea.proxy.get() : ea.geometry.get();
+    const fcl::CollisionGeometryd* gb = eb.proxy ? eb.proxy.get() : eb.geometry.get();
+    fcl::CollisionRequestd proxyReq;
+    fcl::CollisionResultd proxyRes;
+    fcl::collide(ga, oa.getTransform(), gb, ob.getTransform(), proxyReq, proxyRes);
+    if (!proxyRes.isCollision()) return false;
+  }
   fcl::CollisionRequestd req(1, depth);
   fcl::CollisionResultd res;
   fcl::collide(&oa, &ob, req, res);
@@ -1040,6 +1060,45 @@ MotionCheckResult CollisionWorld::checkMotion(const scene::SceneState& state, in
     }
   }
   return out;
+}
+
+bool CollisionWorld::motionValid(const scene::SceneState& state, int robot,
+                                 std::span<const int> variables,
+                                 const std::vector<std::vector<double>>& waypoints,
+                                 const CollisionQuery& query, double resolution) const {
+  if (resolution <= 0) resolution = impl_->options.defaultResolution;
+  if (waypoints.empty()) return true;
+  scene::SceneState s = state;
+  std::vector<double> q(s.configuration(robot).begin(), s.configuration(robot).end());
+  CollisionQuery full = query;
+  full.reportContacts = false;  // the answer alone: stop at the first colliding pair
+  CollisionQuery moving = full;
+  moving.movingRobot = robot;
+  moving.movingVariables.assign(variables.begin(), variables.end());
+  std::vector<double> values(variables.size());
+  // State t of segment i exactly as checkMotion computes it (a + t (b - a),
+  // the end included), so the states are bit for bit the same.
+  auto valid = [&](std::size_t i, double t, const CollisionQuery& qq) {
+    const auto& a = waypoints[i];
+    const auto& b = waypoints[std::min(i + 1, waypoints.size() - 1)];
+    for (std::size_t k = 0; k < variables.size(); ++k)
+      q[static_cast<std::size_t>(variables[k])] = t == 0 ? a[k] : a[k] + t * (b[k] - a[k]);
+    s.setConfiguration(robot, q);
+    return !check(s, qq).collision;
+  };
+  if (!valid(0, 0, full)) return false;
+  std::vector<std::size_t> steps(waypoints.size() - 1);
+  for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
+    double span = 0;
+    for (std::size_t k = 0; k < variables.size(); ++k)
+      span = std::max(span, std::abs(waypoints[i + 1][k] - waypoints[i][k]));
+    steps[i] = static_cast<std::size_t>(std::ceil(span / resolution));
+    if (!valid(i, 1.0, moving)) return false;
+  }
+  for (std::size_t i = 0; i + 1 < waypoints.size(); ++i)
+    for (const std::size_t st : bisectionOrder(steps[i]))
+      if (!valid(i, static_cast<double>(st) / static_cast<double>(steps[i]), moving)) return false;
+  return true;
 }
 
 }  // namespace tasp::collision

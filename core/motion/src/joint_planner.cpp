@@ -21,7 +21,9 @@
 #include <cmath>
 #include <mutex>
 #include <random>
+#include <vector>
 
+#include "tasp/collision/bisection_order.hpp"
 #include "tasp/motion/motion.hpp"
 
 namespace ob = ompl::base;
@@ -90,6 +92,15 @@ class LinfMotionValidator : public ob::MotionValidator {
     ob::State* tmp = si_->allocState();
     auto* v = tmp->as<ob::RealVectorStateSpace::StateType>()->values;
     bool ok = si_->isValid(s2);
+    if (!report) {
+      // Only the answer is wanted: the same states, midpoints first
+      // (bisection order), so a motion through an obstacle fails after a
+      // few checks instead of after the sweep up to it.
+      ok = ok && bisectionValid(a, b, n, steps, tmp, v);
+      si_->freeState(tmp);
+      ++(ok ? valid_ : invalid_);
+      return ok;
+    }
     double lastT = 0;
     for (std::size_t st = 1; ok && st < steps; ++st) {
       const double t = static_cast<double>(st) / static_cast<double>(steps);
@@ -112,6 +123,17 @@ class LinfMotionValidator : public ob::MotionValidator {
     else
       ++invalid_;
     return ok;
+  }
+  // Whether states 1..steps-1 of the sweep from a to b are all valid, in
+  // bisection order (bisection_order.hpp): the same states as the sweep.
+  bool bisectionValid(const double* a, const double* b, unsigned n, std::size_t steps,
+                      ob::State* tmp, double* v) const {
+    for (const std::size_t st : collision::bisectionOrder(steps)) {
+      const double t = static_cast<double>(st) / static_cast<double>(steps);
+      for (unsigned i = 0; i < n; ++i) v[i] = a[i] + t * (b[i] - a[i]);
+      if (!si_->isValid(tmp)) return false;
+    }
+    return true;
   }
   double resolution_;
 };

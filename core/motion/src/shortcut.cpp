@@ -37,8 +37,9 @@ Trajectory shortcut(const collision::CollisionWorld& world, const scene::SceneSt
     // Check exactly the segments the spliced path will have: the pieces of
     // the old segments up to p and from q are new segments too, sampled at
     // other points than the old ones were.
-    if (!world.checkMotion(state, robot, variables, {wp[i], p, q, wp[j + 1]}, query, resolution)
-             .valid)
+    // (The answer alone: motionValid fails a shortcut through an obstacle
+    // early.)
+    if (!world.motionValid(state, robot, variables, {wp[i], p, q, wp[j + 1]}, query, resolution))
       continue;
     // wp[0..i], p, q, wp[j+1..]
     std::vector<std::vector<double>> next(wp.begin(),
@@ -50,7 +51,7 @@ Trajectory shortcut(const collision::CollisionWorld& world, const scene::SceneSt
   }
   // Drop waypoints whose neighbours see each other directly.
   for (std::size_t i = 1; i + 1 < wp.size();) {
-    if (world.checkMotion(state, robot, variables, {wp[i - 1], wp[i + 1]}, query, resolution).valid)
+    if (world.motionValid(state, robot, variables, {wp[i - 1], wp[i + 1]}, query, resolution))
       wp.erase(wp.begin() + static_cast<std::ptrdiff_t>(i));
     else
       ++i;

@@ -25,6 +25,13 @@ std::string joined(const std::vector<std::string>& v) {
   return out;
 }
 
+collision::CollisionWorld::Options worldOptions(const PlanOptions& options) {
+  collision::CollisionWorld::Options o;
+  o.geometry = options.exactGeometry ? collision::CollisionWorld::Geometry::Exact
+                                     : collision::CollisionWorld::Geometry::Proxy;
+  return o;
+}
+
 }  // namespace
 
 Loop::Loop(const project::LoadedProject& lp, const PlanOptions& options)
@@ -32,7 +39,7 @@ Loop::Loop(const project::LoadedProject& lp, const PlanOptions& options)
       project_(*lp.project),
       domain_(*lp.domain),
       problem_(*lp.problem),
-      world_(lp.scene),
+      world_(lp.scene, worldOptions(options)),
       objects_(domain_, &problem_),
       options_(options) {
   seed_ = options.seed.value_or(project_.planner.seed);

@@ -85,7 +85,7 @@ class Verifier {
         plan_(plan),
         options_(options),
         out_(out),
-        world_(lp.scene),
+        world_(lp.scene, exactGeometry()),
         state_(lp.scene) {
     resolution_ = options.resolution > 0 ? options.resolution : project_.planner.resolution;
     if (!(resolution_ > 0) || !std::isfinite(resolution_)) resolution_ = 0.02;
@@ -1228,6 +1228,14 @@ class Verifier {
   double placementTolerance() const {
     const double t = project_.planner.placementTolerance;
     return t > 0 && std::isfinite(t) ? t : kDefaultPlacementTolerance;
+  }
+
+  // The verifier checks on the exact geometry always: it must not share
+  // the planner's proxies, so a proxy bug cannot hide itself.
+  static collision::CollisionWorld::Options exactGeometry() {
+    collision::CollisionWorld::Options o;
+    o.geometry = collision::CollisionWorld::Geometry::Exact;
+    return o;
   }
 
   const project::LoadedProject& lp_;

@@ -131,8 +131,18 @@ struct ProbeHit {
 
 class CollisionWorld {
  public:
+  // How pairs are tested. Exact: every pair whose bounding boxes meet is
+  // tested on the real geometry. Proxy: a pair with a mesh is first tested
+  // on conservative proxies (each mesh's convex hull grown by 0.1 mm,
+  // convex_hull.hpp; primitives stand for themselves), and on the real
+  // geometry only when the proxies meet. The proxies enclose the meshes, so
+  // both modes give the same answers (collision, contact pairs, their
+  // order); Proxy is faster where meshes come close without touching.
+  // Distances are always measured on the real geometry.
+  enum class Geometry { Proxy, Exact };
   struct Options {
     double defaultResolution = 0.02;  // rad or m, see MotionCheckResult
+    Geometry geometry = Geometry::Proxy;
   };
   explicit CollisionWorld(std::shared_ptr<const scene::Scene> scene);
   CollisionWorld(std::shared_ptr<const scene::Scene> scene, Options options);
@@ -160,6 +170,17 @@ class CollisionWorld {
                                               const std::vector<std::vector<double>>& waypoints,
                                               const CollisionQuery& query = {},
                                               double resolution = 0) const;
+
+  // checkMotion(...).valid, the same states checked with the same queries,
+  // when only the answer is wanted: the first waypoint first (in full, as
+  // checkMotion does), then the other waypoints, then each segment's
+  // interior states in bisection order (bisection_order.hpp), so a motion
+  // through an obstacle fails early. Where it fails is not reported: the
+  // first failing state is checkMotion's.
+  [[nodiscard]] bool motionValid(const scene::SceneState& state, int robot,
+                                 std::span<const int> variables,
+                                 const std::vector<std::vector<double>>& waypoints,
+                                 const CollisionQuery& query = {}, double resolution = 0) const;
 
   // Rasterises the environment bodies of a query (objects and furniture that
   // are not active or ignored) into a 2-D grid: a cell is occupied when a

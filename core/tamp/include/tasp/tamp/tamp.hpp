@@ -145,6 +145,11 @@ struct PlanOptions {
   std::optional<std::uint64_t> seed;     // overrides the project's
   std::optional<bool> failureReasoning;  // overrides the project's
   std::optional<bool> anytime;           // overrides the project's
+  // Collision checks on the exact geometry alone, without the conservative
+  // mesh proxies (`tasp plan --geometry exact`; CollisionWorld::Options).
+  // The answers, and so the plans for a seed, are the same either way; the
+  // exact mode is there to measure the proxies and to rule them out.
+  bool exactGeometry = false;
   // Called with every refined plan better than the ones before (the first
   // plan included), on the planning thread.
   std::function<void(const RefinedPlan&)> onPlan;
