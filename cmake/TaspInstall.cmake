@@ -137,7 +137,7 @@ set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 # The static libraries need these at link time (find_dependency in
 # taspConfig.cmake); no tool can compute them from binaries.
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
-    "cmake (>= 3.25), pkgconf | pkg-config, libyaml-cpp-dev, nlohmann-json3-dev, liburdfdom-dev, libtinyxml2-dev, libassimp-dev, libeigen3-dev, libfcl-dev, libccd-dev, libompl-dev, libboost-serialization-dev, libboost-filesystem-dev, libboost-system-dev")
+    "cmake (>= 3.25), pkgconf | pkg-config, libyaml-cpp-dev, nlohmann-json3-dev, liburdfdom-dev, libtinyxml2-dev, libassimp-dev, libeigen3-dev, libfcl-dev, libccd-dev, libqhull-dev, libompl-dev, libboost-serialization-dev, libboost-filesystem-dev, libboost-system-dev")
 set(CPACK_COMPONENT_DEV_DESCRIPTION
 "task and skill planning for robots (C++ libraries and headers)
 TASP Studio plans robot tasks hierarchically with black-box skills (Task

@@ -19,9 +19,12 @@ struct Element {
   BodyId body;
   scene::Transform origin;  // in the link or object frame
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
-  // Geometry::Proxy: the mesh's conservative proxy (mesh_proxy.hpp); null
-  // for primitives (they are their own proxy) and meshes without volume.
+  // Geometry::Proxy: what a pair test tries first. A mesh's conservative
+  // proxy (mesh_proxy.hpp); a primitive stands for itself. Null for meshes
+  // without volume and in Geometry::Exact: such an element is only ever
+  // tested exactly (so the proxy test is always convex against convex).
   std::shared_ptr<const fcl::CollisionGeometryd> proxy;
+  bool meshProxy = false;  // `proxy` is a mesh's hull, not the primitive itself
 };
 
 struct CollisionWorld::Impl {

@@ -122,10 +122,14 @@ CollisionWorld::Impl::Impl(std::shared_ptr<const scene::Scene> sceneIn, Options 
   std::map<std::pair<const scene::TriangleMesh*, std::array<double, 3>>,
            std::shared_ptr<fcl::CollisionGeometryd>>
       meshCache;
-  auto proxyOf = [&](const scene::Shape& shape) -> std::shared_ptr<const fcl::CollisionGeometryd> {
-    const auto* m = std::get_if<scene::MeshShape>(&shape);
-    if (options.geometry != Geometry::Proxy || !m || !m->mesh) return nullptr;
-    return meshProxy(*m->mesh, m->scale);
+  auto setProxy = [&](Element& e, const scene::Shape& shape) {
+    if (options.geometry != Geometry::Proxy) return;
+    if (const auto* m = std::get_if<scene::MeshShape>(&shape)) {
+      if (m->mesh) e.proxy = meshProxy(*m->mesh, m->scale);
+      e.meshProxy = e.proxy != nullptr;
+    } else {
+      e.proxy = e.geometry;
+    }
   };
   robotElements.resize(scene->robots.size());
   objectElements.resize(scene->objects.size());
@@ -138,7 +142,7 @@ CollisionWorld::Impl::Impl(std::shared_ptr<const scene::Scene> sceneIn, Options 
         e.body = {BodyId::Kind::RobotLink, static_cast<int>(r), static_cast<int>(l)};
         e.origin = g.origin;
         e.geometry = makeGeometry(g.shape, meshCache);
-        e.proxy = proxyOf(g.shape);
+        setProxy(e, g.shape);
         const int idx = static_cast<int>(elements.size());
         elements.push_back(std::move(e));
         robotElements[r].push_back(idx);
@@ -166,7 +170,7 @@ CollisionWorld::Impl::Impl(std::shared_ptr<const scene::Scene> sceneIn, Options 
       e.body = {BodyId::Kind::Object, static_cast<int>(o), -1};
       e.origin = g.origin;
       e.geometry = makeGeometry(g.shape, meshCache);
-      e.proxy = proxyOf(g.shape);
+      setProxy(e, g.shape);
       objectElements[o].push_back(static_cast<int>(elements.size()));
       elements.push_back(std::move(e));
     }
@@ -306,13 +310,12 @@ static bool testPair(QueryFrame& f, int a, int b) {
   const bool depth = f.query->computePenetration;
   const Element& ea = w.elements[static_cast<std::size_t>(a)];
   const Element& eb = w.elements[static_cast<std::size_t>(b)];
-  if (ea.proxy || eb.proxy) {
+  if (ea.proxy && eb.proxy && (ea.meshProxy || eb.meshProxy)) {
     // The proxies enclose the geometry: when they are apart, so is the pair.
-    const fcl::CollisionGeometryd* ga = ea.proxy ? ea.proxy.get() : ea.geometry.get();
-    const fcl::CollisionGeometryd* gb = eb.proxy ? eb.proxy.get() : eb.geometry.get();
     fcl::CollisionRequestd proxyReq;
     fcl::CollisionResultd proxyRes;
-    fcl::collide(ga, oa.getTransform(), gb, ob.getTransform(), proxyReq, proxyRes);
+    fcl::collide(ea.proxy.get(), oa.getTransform(), eb.proxy.get(), ob.getTransform(), proxyReq,
+                 proxyRes);
     if (!proxyRes.isCollision()) return false;
   }
   fcl::CollisionRequestd req(1, depth);

@@ -15,9 +15,9 @@ namespace tasp::collision {
 namespace {
 
 struct Entry {
-  std::vector<scene::Vec3> points;  // the scaled vertices the proxy was made from
-  std::weak_ptr<const fcl::Convexd> proxy;
-  bool flat = false;  // no volume: no proxy (kept so the hull is not retried)
+  std::vector<scene::Vec3> points;            // the scaled vertices the proxy was made from
+  std::shared_ptr<const fcl::Convexd> proxy;  // null: the mesh has no volume
+  std::uint64_t lastUse = 0;
 };
 
 std::uint64_t hashPoints(const std::vector<scene::Vec3>& points) {
@@ -31,15 +31,24 @@ std::uint64_t hashPoints(const std::vector<scene::Vec3>& points) {
   return h;
 }
 
+// Kept after the worlds that used them are gone (a planner builds a world
+// per run, the verifier another), bounded by the vertices the entries hold:
+// past the bound the least recently used entries go.
+constexpr std::size_t kMaxCachedPoints = 4'000'000;
+
 std::mutex gMutex;
 std::unordered_multimap<std::uint64_t, Entry> gCache;
+std::size_t gCachedPoints = 0;
+std::uint64_t gClock = 0;
 
-// Bounded by the meshes alive in the process: entries whose proxy no world
-// holds any more are dropped as new ones come in.
-void pruneExpired() {
-  for (auto it = gCache.begin(); it != gCache.end();)
-    it = !it->second.flat && it->second.proxy.expired() ? gCache.erase(it) : std::next(it);
-  if (gCache.size() > 4096) gCache.clear();  // flat entries only: cheap to recompute
+void evictUntil(std::size_t room) {
+  while (!gCache.empty() && gCachedPoints + room > kMaxCachedPoints) {
+    auto oldest = gCache.begin();
+    for (auto it = gCache.begin(); it != gCache.end(); ++it)
+      if (it->second.lastUse < oldest->second.lastUse) oldest = it;
+    gCachedPoints -= oldest->second.points.size();
+    gCache.erase(oldest);
+  }
 }
 
 }  // namespace
@@ -54,14 +63,10 @@ std::shared_ptr<const fcl::Convexd> meshProxy(const scene::TriangleMesh& mesh, s
   auto [first, last] = gCache.equal_range(key);
   for (auto it = first; it != last; ++it) {
     if (it->second.points != points) continue;
-    if (it->second.flat) return nullptr;
-    if (auto p = it->second.proxy.lock()) return p;
-    gCache.erase(it);
-    break;
+    it->second.lastUse = ++gClock;
+    return it->second.proxy;
   }
-  pruneExpired();
   Entry entry;
-  std::shared_ptr<const fcl::Convexd> proxy;
   if (auto hull = enclosingHull(points, kProxyMargin)) {
     auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>();
     vertices->reserve(hull->vertices.size());
@@ -74,14 +79,16 @@ std::shared_ptr<const fcl::Convexd> meshProxy(const scene::TriangleMesh& mesh, s
     // FCL fills the local bounding box lazily otherwise; done here, before
     // the geometry is shared, so no query ever writes to it.
     convex->computeLocalAABB();
-    proxy = convex;
-  } else {
-    entry.flat = true;
+    entry.proxy = std::move(convex);
   }
-  entry.proxy = proxy;
-  entry.points = std::move(points);
-  gCache.emplace(key, std::move(entry));
-  return proxy;
+  entry.lastUse = ++gClock;
+  if (points.size() <= kMaxCachedPoints) {
+    evictUntil(points.size());
+    gCachedPoints += points.size();
+    entry.points = std::move(points);
+    return gCache.emplace(key, std::move(entry))->second.proxy;
+  }
+  return entry.proxy;
 }
 
 }  // namespace tasp::collision

@@ -17,8 +17,9 @@ inline constexpr double kProxyMargin = 1e-4;
 
 // The proxy of `mesh` scaled by `scale`, or null when the mesh spans no
 // volume (it is then always checked exactly). Computed once per mesh content
-// and scale while any world holds it (keyed by a hash of the scaled
-// vertices, compared in full on a hit); thread-safe.
+// and scale and kept for the process (keyed by a hash of the scaled
+// vertices, compared in full on a hit; at most 4 M vertices' worth of
+// entries, least recently used dropped first); thread-safe.
 std::shared_ptr<const fcl::Convexd> meshProxy(const scene::TriangleMesh& mesh, scene::Vec3 scale);
 
 }  // namespace tasp::collision
