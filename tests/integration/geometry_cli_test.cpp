@@ -290,6 +290,34 @@ TEST(PlanCli, AnytimeWritesTheBestPlanAndSaysWhyItStopped) {
   fs::remove_all(out);
 }
 
+// The collision proxies only skip mesh tests whose answer they know, so
+// planning on the exact geometry gives the same refined plan for a seed,
+// failure reasoning and backtracking included (Spot learns (blocks d1 b1)).
+TEST(PlanCli, ExactGeometryGivesTheSamePlanAsTheDefaultProxies) {
+  const std::string project =
+      (fs::path(TASP_PROJECTS) / "spot-erase-board" / "project.yaml").string();
+  std::string plans[2];
+  std::size_t attempts[2] = {0, 0};
+  const char* modes[2] = {"", " --geometry exact"};
+  for (int m = 0; m < 2; ++m) {
+    const fs::path out = fs::temp_directory_path() /
+                         ("tasp-geometry-" + std::to_string(m) + "-" + std::to_string(::getpid()));
+    fs::remove_all(out);
+    const CliRun r = run("plan " + project + " --seed 3 --out " + out.string() + modes[m]);
+    expectVerified(r, "spot-erase-board");
+    plans[m] = slurp(out / "plan.json");
+    attempts[m] = nlohmann::json::parse(slurp(out / "log.json"))["attempts"].size();
+    fs::remove_all(out);
+  }
+  EXPECT_FALSE(plans[0].empty());
+  EXPECT_EQ(plans[0], plans[1]);
+  EXPECT_EQ(attempts[0], attempts[1]);
+  EXPECT_GT(attempts[0], 14u);  // failed samples and the learned fact's re-runs among them
+  const CliRun bad = run("plan " + project + " --geometry hulls");
+  EXPECT_EQ(bad.code, 30) << bad.err;  // a usage error
+  EXPECT_NE(bad.err.find("--geometry"), std::string::npos) << bad.err;
+}
+
 TEST(PlanCli, WithoutFailureReasoningExitsTwelveWithTheReason) {
   const CliRun r =
       run("plan " + (fs::path(TASP_PROJECTS) / "spot-erase-board" / "project.yaml").string() +
