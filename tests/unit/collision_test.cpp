@@ -833,7 +833,9 @@ TEST(MotionCheckOrder, BisectionOrderVisitsEveryInteriorStateOnceMiddleFirst) {
     std::vector<std::size_t> interior;
     for (std::size_t i = 1; i < steps; ++i) interior.push_back(i);
     EXPECT_EQ(sorted, interior) << steps;
-    if (steps >= 2) EXPECT_EQ(order.front(), steps / 2) << steps;
+    if (steps >= 2) {
+      EXPECT_EQ(order.front(), steps / 2) << steps;
+    }
   }
 }
 
