@@ -162,7 +162,7 @@ class StudioShellTest : public QObject {
     QVERIFY(w.loaded() && w.loaded()->ok());
     QVERIFY(!w.panelDock("view")->visibleRegion().isEmpty());
     // A recent project opens the same way.
-    const QString recent = kProjects + "/classical/project.yaml";
+    const QString recent = kProjects + "/ros-panda-pick/project.yaml";
     w.welcomePage()->setRecent({recent});
     QListWidget* recentList = w.welcomePage()->recent();
     QTest::mouseClick(recentList->viewport(), Qt::LeftButton, {},
