@@ -14,3 +14,12 @@ add_executable(tamp_bench tamp_bench.cpp)
 target_link_libraries(tamp_bench PRIVATE tasp_build_flags tasp::tamp tasp::project tasp::scene
                       tasp_project_families)
 target_compile_definitions(tamp_bench PRIVATE TASP_PROJECTS="${CMAKE_SOURCE_DIR}/projects")
+
+# The task planner's candidate configurations on the generated families
+# (tests/families), built from core/symbolic's internal factories: how the
+# default planner was chosen (docs/benchmarks.md). Figures only.
+#   cmake --build --preset release --target planner_tune && build/release/tests/benchmarks/planner_tune
+add_executable(planner_tune planner_tune.cpp)
+target_link_libraries(planner_tune PRIVATE tasp_build_flags tasp::symbolic tasp::grounding
+                      tasp::validate tasp::pddl tasp_test_families)
+target_include_directories(planner_tune PRIVATE ${CMAKE_SOURCE_DIR}/core/symbolic/src)

@@ -7,10 +7,13 @@
 #
 #   tests/benchmarks/families.sh [-s tuning|report] [-p "PLANNER ..."] [-t SECONDS]
 #                                [-m MIB] [-o OUT.csv] [-b TASP] [-g FAMILY_GEN]
+#   tests/benchmarks/families.sh -x -o RESULTS.csv [-t SECONDS]
+#       (only the table, from rows written before, e.g. one planner at a time)
 #
 # Defaults: the report split, every registered planner (`tasp solve
 # --list-planners`), 60 s and 4096 MiB per run, build/release binaries.
-# Times are process wall times of `tasp solve` (parse + ground + search).
+# Times are process wall times of `tasp solve` (parse + ground + search);
+# anytime runs until it proves its plan optimal or the limit.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 split=report
@@ -18,9 +21,10 @@ planners=""
 limit=60
 memory=4096
 out=""
+tableOnly=0
 tasp="$here/build/release/app/cli/tasp"
 gen="$here/build/release/tests/families/family_gen"
-while getopts "s:p:t:m:o:b:g:" opt; do
+while getopts "s:p:t:m:o:b:g:x" opt; do
   case $opt in
     s) split=$OPTARG ;;
     p) planners=$OPTARG ;;
@@ -29,15 +33,56 @@ while getopts "s:p:t:m:o:b:g:" opt; do
     o) out=$OPTARG ;;
     b) tasp=$OPTARG ;;
     g) gen=$OPTARG ;;
-    *) sed -n '2,13p' "$0"; exit 30 ;;
+    x) tableOnly=1 ;;
+    *) sed -n '2,16p' "$0"; exit 30 ;;
   esac
 done
+[ -n "$out" ] || out="$here/build/bench-families-$split.csv"
+
+# The table: coverage per family and in all, the median wall time over the
+# problems solved, and the mean with every unsolved problem counted at the
+# limit (so a planner that solves more is not rewarded for skipping hard ones).
+table() {
+  awk -F, -v limit="$limit" '
+    NR == 1 || $1 == "family" { next }
+    {
+      pl = $3; fam = $1
+      if (!(pl in seen)) { seen[pl] = 1; order[++np] = pl }
+      if (!(fam in fseen)) { fseen[fam] = 1; forder[++nf] = fam }
+      n[pl, fam]++; tot[pl]++
+      if ($4 == 1) { s[pl, fam]++; st[pl]++; t[pl, st[pl]] = $7; sum[pl] += $7 }
+      else sum[pl] += limit
+      if ($11 == "0") bad[pl]++
+    }
+    END {
+      printf "\n%d s per problem\n\n| planner |", limit
+      for (j = 1; j <= nf; j++) printf " %s |", forder[j]
+      printf " total | median s (solved) | mean s (unsolved = %d) | invalid plans |\n|---|", limit
+      for (j = 1; j <= nf; j++) printf "---|"
+      printf "---|---|---|---|\n"
+      for (i = 1; i <= np; i++) {
+        pl = order[i]; printf "| `%s` |", pl
+        for (j = 1; j <= nf; j++) printf " %d/%d |", s[pl, forder[j]], n[pl, forder[j]]
+        m = st[pl]
+        for (a = 1; a <= m; a++) v[a] = t[pl, a]
+        for (a = 2; a <= m; a++) { x = v[a]; b = a - 1; while (b >= 1 && v[b] > x) { v[b + 1] = v[b]; b-- } v[b + 1] = x }
+        med = m == 0 ? "-" : (m % 2 ? sprintf("%.2f", v[(m + 1) / 2]) : sprintf("%.2f", (v[m / 2] + v[m / 2 + 1]) / 2))
+        printf " %d/%d | %s | %.2f | %d |\n", st[pl], tot[pl], med, sum[pl] / tot[pl], bad[pl]
+      }
+    }' "$out"
+}
+
+if [ "$tableOnly" -eq 1 ]; then
+  [ -f "$out" ] || { echo "families.sh: no results at $out" >&2; exit 30; }
+  table
+  exit 0
+fi
+
 [ -x "$tasp" ] || { echo "families.sh: no tasp binary at $tasp (build the release preset)" >&2; exit 30; }
 [ -x "$gen" ] || { echo "families.sh: no family_gen at $gen (build target family_gen)" >&2; exit 30; }
 if [ -z "$planners" ]; then
   planners=$("$tasp" solve --list-planners --markdown | sed -n 's/^| `\([^`]*\)`.*/\1/p' | tr '\n' ' ')
 fi
-[ -n "$out" ] || out="$here/build/bench-families-$split.csv"
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -72,35 +117,5 @@ for planner in $planners; do
   done
   echo "families.sh: $planner done" >&2
 done
-echo "families.sh: wrote $out" >&2
-
-# The table: coverage per family and in all, the median wall time over the
-# problems solved, and the mean with every unsolved problem counted at the
-# limit (so a planner that solves more is not penalised for its hard ones).
-awk -F, -v limit="$limit" -v split="$split" '
-  NR == 1 { next }
-  {
-    pl = $3; fam = $1
-    if (!(pl in seen)) { seen[pl] = 1; order[++np] = pl }
-    if (!(fam in fseen)) { fseen[fam] = 1; forder[++nf] = fam }
-    n[pl, fam]++; tot[pl]++
-    if ($4 == 1) { s[pl, fam]++; st[pl]++; t[pl, st[pl]] = $7; sum[pl] += $7 }
-    else sum[pl] += limit
-    if ($11 == "0") bad[pl]++
-  }
-  END {
-    printf "\n%s set, %d s per problem\n\n| planner |", split, limit
-    for (j = 1; j <= nf; j++) printf " %s |", forder[j]
-    printf " total | median s (solved) | mean s (unsolved = %d) | invalid plans |\n|---|", limit
-    for (j = 1; j <= nf; j++) printf "---|"
-    printf "---|---|---|---|\n"
-    for (i = 1; i <= np; i++) {
-      pl = order[i]; printf "| `%s` |", pl
-      for (j = 1; j <= nf; j++) printf " %d/%d |", s[pl, forder[j]], n[pl, forder[j]]
-      m = st[pl]
-      for (a = 1; a <= m; a++) v[a] = t[pl, a]
-      for (a = 2; a <= m; a++) { x = v[a]; b = a - 1; while (b >= 1 && v[b] > x) { v[b + 1] = v[b]; b-- } v[b + 1] = x }
-      med = m == 0 ? "-" : (m % 2 ? sprintf("%.2f", v[(m + 1) / 2]) : sprintf("%.2f", (v[m / 2] + v[m / 2 + 1]) / 2))
-      printf " %d/%d | %s | %.2f | %d |\n", st[pl], tot[pl], med, sum[pl] / tot[pl], bad[pl]
-    }
-  }' "$out"
+echo "families.sh: wrote $out ($split split)" >&2
+table

@@ -63,3 +63,25 @@ for d in "${domains[@]}"; do
 done
 echo "ipc.sh: wrote $out" >&2
 awk -F, 'NR>1{n++; s+=$4; if($10=="0") bad++} END{printf "ipc.sh: %d/%d solved, %d invalid plans\n", s, n, bad+0}' "$out" >&2
+
+# Side by side with Fast Downward's lama-first (tests/data/ipc/baseline_detail.csv,
+# measured elsewhere on a loaded machine of this kind; FD is not installed
+# here). Two comparisons, over the problems both solved:
+#   wall:   our process wall time (parse + ground + search) against FD's
+#           wall_s, its whole driver (translate + search, Python included);
+#   search: our search_s against FD's search_time_s, search against search.
+awk -F, '
+  FNR == 1 { file++; next }
+  file == 1 && $3 == "fd-lama-first" && $5 == 1 { fdWall[$1 "," $2] = $14; fdSearch[$1 "," $2] = $10 }
+  file == 2 && $4 == 1 { key = $1 "," $2; if (key in fdWall) { n++; w[n] = $6; fw[n] = fdWall[key]; s[n] = $7; fs[n] = fdSearch[key]; rw[n] = $6 / fdWall[key]; slower += ($6 > fdWall[key]) } }
+  function median(a, m,   i, j, x, v) {
+    for (i = 1; i <= m; i++) v[i] = a[i]
+    for (i = 2; i <= m; i++) { x = v[i]; j = i - 1; while (j >= 1 && v[j] > x) { v[j + 1] = v[j]; j-- } v[j + 1] = x }
+    return m % 2 ? v[(m + 1) / 2] : (v[m / 2] + v[m / 2 + 1]) / 2
+  }
+  END {
+    if (n == 0) exit
+    printf "ipc.sh: against fd-lama-first on the %d problems both solve:\n", n
+    printf "ipc.sh:   wall (ours parse+ground+search vs FD driver, translate+search): median %.3f s vs %.3f s, per-problem ratio median %.2f, ours slower on %d\n", median(w, n), median(fw, n), median(rw, n), slower
+    printf "ipc.sh:   search vs search: median %.4f s vs %.4f s\n", median(s, n), median(fs, n)
+  }' "$data/baseline_detail.csv" "$out" >&2

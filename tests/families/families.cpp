@@ -98,9 +98,10 @@ const char* kCourierDomain = R"((define (domain courier)
 Instance courier(int size, std::uint64_t seed) {
   Instance in = start("courier", size, seed);
   Rng rng(seed);
-  const std::size_t places = 5 + 2 * static_cast<std::size_t>(size);
-  const std::size_t trucks = 1 + static_cast<std::size_t>(size) / 3;
-  const std::size_t parcels = 2 + static_cast<std::size_t>(size);
+  const std::size_t k = 4 * static_cast<std::size_t>(size);
+  const std::size_t places = 5 + 2 * k;
+  const std::size_t trucks = 1 + k / 3;
+  const std::size_t parcels = 2 + k;
   const auto edges = randomGraph(rng, places, places / 3);
   std::vector<std::vector<std::size_t>> adj(places);
   for (auto [a, b] : edges) {
@@ -175,9 +176,9 @@ const char* kLightsDomain = R"((define (domain lights)
 Instance lights(int size, std::uint64_t seed) {
   Instance in = start("lights", size, seed);
   Rng rng(seed);
-  static const int kRows[] = {3, 3, 4, 4, 4, 5, 5, 5};
-  static const int kCols[] = {3, 4, 4, 4, 5, 5, 5, 6};
-  static const int kPresses[] = {3, 3, 4, 5, 5, 5, 6, 6};
+  static const int kRows[] = {4, 4, 5, 5, 6, 6, 7, 7};
+  static const int kCols[] = {4, 5, 5, 6, 6, 7, 7, 8};
+  static const int kPresses[] = {5, 6, 7, 8, 9, 10, 12, 13};
   const int i = std::clamp(size, 1, 8) - 1;
   const int rows = kRows[i], cols = kCols[i];
   const std::size_t cells = static_cast<std::size_t>(rows * cols);
@@ -270,7 +271,7 @@ const char* kVaultDomain = R"((define (domain vault)
 Instance vault(int size, std::uint64_t seed) {
   Instance in = start("vault", size, seed);
   Rng rng(seed);
-  const std::size_t rooms = 1 + static_cast<std::size_t>(size + 1) / 2;
+  const std::size_t rooms = 2 + static_cast<std::size_t>(size);
   const std::size_t side = size % 2 == 1 ? 3 : 4;  // room mazes of side x side cells
   const std::size_t colours = std::min<std::size_t>(3, rooms - 1 > 0 ? rooms - 1 : 1);
   std::vector<std::string> cells;
@@ -402,7 +403,7 @@ const char* kPancakesDomain = R"((define (domain pancakes)
 Instance pancakes(int size, std::uint64_t seed) {
   Instance in = start("pancakes", size, seed);
   Rng rng(seed);
-  const std::size_t n = 4 + static_cast<std::size_t>(size);
+  const std::size_t n = 6 + 2 * static_cast<std::size_t>(size);
   std::vector<std::size_t> stack(n);
   for (;;) {
     for (std::size_t i = 0; i < n; ++i) stack[i] = i;

@@ -21,6 +21,10 @@
 //   pancakes sort a stack by flipping its top k (forall/when moves every
 //            pancake of the prefix at once)
 //
+// Sizes grow so that the largest take the planners seconds (at sizes
+// about a quarter of these, every tuning problem was solved by gbfs in under
+// 0.2 s and the planners could not be told apart).
+//
 // The split (splitInstances): the tuning set and the report set share the
 // families and sizes but not a seed, and the report set has one size more
 // than the tuning set reaches, so nothing reported was seen while tuning.

@@ -1,4 +1,4 @@
-// Every staged IPC problem: parse, ground, solve with the satisficing default,
+// Every staged IPC problem: parse, ground, solve with the default planner and gbfs,
 // and confirm the plan with the independent validator (core/validate replays
 // it on the parsed task, sharing nothing with the grounder or the search).
 // Where Fast Downward's A*/LM-cut solved a problem (baseline.csv), our A*
@@ -109,18 +109,26 @@ std::string caseName(const ::testing::TestParamInfo<Case>& info) {
 
 class IpcSolve : public ::testing::TestWithParam<Case> {};
 
-TEST_P(IpcSolve, SatisficingPlanIsValid) {
-  const Loaded l = loadAndGround(GetParam());
+void expectValidPlan(const Case& c, const std::string& planner) {
+  const Loaded l = loadAndGround(c);
   ASSERT_FALSE(l.grounded.ops.empty());
   tasp::symbolic::SearchOptions o;
-  o.planner = "gbfs";
+  o.planner = planner;
   const auto r = tasp::symbolic::solve(l.grounded, o);
-  ASSERT_EQ(r.status, tasp::symbolic::SearchStatus::Solved);
+  ASSERT_EQ(r.status, tasp::symbolic::SearchStatus::Solved) << planner;
   ASSERT_TRUE(r.plan);
   const auto v = validateFound(l, *r.plan);
   EXPECT_TRUE(v.valid) << v.reason;
   EXPECT_EQ(static_cast<long>(v.cost), r.plan->cost);
 }
+
+// The default planner (`tasp solve` without --planner) ...
+TEST_P(IpcSolve, DefaultPlannerPlanIsValid) {
+  expectValidPlan(GetParam(), tasp::symbolic::defaultPlanner());
+}
+
+// ... and gbfs, the TASP projects' task planner (IPC-tuned, kept as it was).
+TEST_P(IpcSolve, SatisficingPlanIsValid) { expectValidPlan(GetParam(), "gbfs"); }
 
 INSTANTIATE_TEST_SUITE_P(Ipc, IpcSolve, ::testing::ValuesIn(allProblems()), caseName);
 

@@ -58,3 +58,8 @@ target_compile_definitions(ik_test PRIVATE TASP_MODELS="${CMAKE_SOURCE_DIR}/proj
 tasp_unit_test(isolated_call_test SOURCES isolated_call_test.cpp LIBS tasp::common)
 # Batch runs on Slurm: slices, job script, squeue/sacct output (issue 19).
 tasp_unit_test(batch_slurm_test SOURCES batch_slurm_test.cpp LIBS tasp::batch)
+# The default planner `portfolio` on the generated families: deterministic
+# for its seed, a plan within a step budget where gbfs has none (issue 17).
+tasp_unit_test(portfolio_test SOURCES portfolio_test.cpp
+               LIBS tasp_test_families tasp::symbolic tasp::grounding tasp::validate tasp::pddl)
+target_include_directories(portfolio_test PRIVATE ${CMAKE_SOURCE_DIR}/core/symbolic/src)

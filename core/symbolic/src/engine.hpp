@@ -13,6 +13,7 @@
 // through it that only the short path keeps under the bound.
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -99,6 +100,12 @@ void addStats(SearchStats& total, const SearchStats& part);
 struct LazyConfig {
   bool landmarks = true;     // alternate FF with the landmark count (LAMA)
   bool noveltyQueue = true;  // BFWS novelty queue once FF and landmarks stall
+  // Expansions without a new best FF value or landmark count before the
+  // novelty queue is fed (chosen on the IPC set for `gbfs`).
+  std::uint64_t stallExpansions = 1000;
+  // Nonzero: ties between equal keys are broken in an order drawn from this
+  // seed instead of first-in first-out (restarts differ by their seed).
+  std::uint64_t tieBreakSeed = 0;
   std::optional<Cost> bound;
 };
 std::unique_ptr<Engine> makeLazySearch(const Task& task, const LazyConfig& cfg);
@@ -118,6 +125,20 @@ std::unique_ptr<Engine> makeEagerSearch(const Task& task, std::unique_ptr<Heuris
 
 // Best-first width search (bfws.cpp).
 std::unique_ptr<Engine> makeBfws(const Task& task, std::optional<Cost> bound);
+
+// Complete engines stepped in turn, `slice` steps each (portfolio.cpp).
+struct PortfolioPart {
+  std::function<std::unique_ptr<Engine>(const Task& task, std::optional<Cost> bound)> make;
+  std::uint64_t slice = 1;
+  std::string label;  // in SearchResult::heuristic
+};
+struct PortfolioConfig {
+  std::vector<PortfolioPart> parts;
+};
+std::unique_ptr<Engine> makePortfolio(const Task& task, const PortfolioConfig& cfg,
+                                      std::optional<Cost> bound);
+// The parts of the registered default `portfolio` (planner_registry.cpp).
+PortfolioConfig defaultPortfolio();
 
 // Enforced hill-climbing (ehc.cpp): incomplete.
 std::unique_ptr<Engine> makeEhc(const Task& task, std::optional<Cost> bound);

@@ -28,6 +28,8 @@ class LazySearch final : public Engine {
         space_(task),
         buffer_(task.numFacts()),
         bound_(cfg.bound),
+        stallExpansions_(cfg.stallExpansions),
+        tieBreakSeed_(cfg.tieBreakSeed),
         open_((lm_ ? 4 : 2) + (cfg.noveltyQueue ? 1 : 0)),
         noveltyQueue_(cfg.noveltyQueue ? std::optional<std::size_t>(lm_ ? 4 : 2) : std::nullopt),
         novelty_(task.numFacts(), /*pairs=*/false),
@@ -131,26 +133,32 @@ class LazySearch final : public Engine {
     }
     // Preferred successors first so ties favour them.
     for (OpId op : preferred_) {
-      open_.push(0, Entry{h, counter_++, id, op});
-      open_.push(1, Entry{h, counter_++, id, op});
+      open_.push(0, Entry{h, order(), id, op});
+      open_.push(1, Entry{h, order(), id, op});
       if (lm_) {
-        open_.push(2, Entry{hl, counter_++, id, op});
-        open_.push(3, Entry{hl, counter_++, id, op});
+        open_.push(2, Entry{hl, order(), id, op});
+        open_.push(3, Entry{hl, order(), id, op});
       }
     }
-    if (noveltyQueue_) pushNovel(id, s, stats.expanded - lastProgress_ >= kStallExpansions);
+    if (noveltyQueue_) pushNovel(id, s, stats.expanded - lastProgress_ >= stallExpansions_);
     for (OpId op : applicable_) {
       if (isPreferred_.has(op)) continue;
-      open_.push(0, Entry{h, counter_++, id, op});
-      if (lm_) open_.push(2, Entry{hl, counter_++, id, op});
+      open_.push(0, Entry{h, order(), id, op});
+      if (lm_) open_.push(2, Entry{hl, order(), id, op});
     }
     return Step::Continue;
   }
 
-  // The novelty queue is fed once this many expansions passed without a new
-  // best h or landmark count: while the heuristics make progress it would
-  // only cost time (most IPC problems need fewer expansions in all).
-  static constexpr std::uint64_t kStallExpansions = 1000;
+  // The order of an entry among equal keys: first in, first out, or an
+  // order drawn from the tie-break seed (splitmix64 of the counter).
+  std::uint64_t order() {
+    const std::uint64_t c = counter_++;
+    if (tieBreakSeed_ == 0) return c;
+    std::uint64_t z = c + tieBreakSeed_ * 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
 
   // The novelty queue: successors ordered by <novelty, #g> as in BFWS, so
   // the search keeps expanding states that make a new fact true for their
@@ -181,7 +189,7 @@ class LazySearch final : public Engine {
       const std::int32_t cg = goalsLeft(task_, c);
       const std::int32_t r = cg < goals ? 0 : progress_.count(c, m);
       const Cost key = novelty_.measure(c, cg, r) * (Cost{1} << 32) + cg;
-      open_.push(*noveltyQueue_, Entry{key, counter_++, id, op});
+      open_.push(*noveltyQueue_, Entry{key, order(), id, op});
     }
   }
 
@@ -192,6 +200,11 @@ class LazySearch final : public Engine {
   SearchSpace space_;
   StateBuffer buffer_;
   std::optional<Cost> bound_;
+  // The novelty queue is fed once this many expansions passed without a new
+  // best h or landmark count: while the heuristics make progress it would
+  // only cost time (most IPC problems need fewer expansions in all).
+  std::uint64_t stallExpansions_;
+  std::uint64_t tieBreakSeed_;
   AlternationQueue<Entry> open_;
   std::optional<std::size_t> noveltyQueue_;  // its index in open_
   NoveltyTable novelty_;

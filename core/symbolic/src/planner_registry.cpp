@@ -37,9 +37,46 @@ std::unique_ptr<Engine> astar(const Task& t, const SearchOptions& o, const std::
   return detail::makeEagerSearch(t, makeHeuristic(h, t), cfg);
 }
 
+}  // namespace
+
+namespace detail {
+
+// The default: gbfs and bfws stepped in turn, 1 step of gbfs then 4 of bfws
+// (portfolio.cpp). Chosen on the tuning split of the generated families
+// (tests/families, 10 s per problem; planner_tune prints the candidates):
+// 44 of 48 against 43 for gbfs and for bfws alone; 1:1 solved 42, 1:2 and
+// 1:8 43, 1:16 44; a third part, gbfs with ties in a seeded random order,
+// cost coverage (43 with 1:4:1). A bfws step is mostly the cheaper one (it
+// evaluates FF only where #g falls): 2.6 to 12 times as many per second as
+// gbfs's on the tuning runs.
+PortfolioConfig defaultPortfolio() {
+  PortfolioConfig cfg;
+  cfg.parts.push_back({[](const Task& t, std::optional<Cost> bound) {
+                         LazyConfig c;
+                         c.bound = bound;
+                         return makeLazySearch(t, c);
+                       },
+                       1, "gbfs"});
+  cfg.parts.push_back(
+      {[](const Task& t, std::optional<Cost> bound) { return makeBfws(t, bound); }, 4, "bfws"});
+  return cfg;
+}
+
+}  // namespace detail
+
+namespace {
+
 const std::vector<PlannerEntry>& entries() {
   using K = PlanKind;
   static const std::vector<PlannerEntry> table = {
+      {{"portfolio",
+        "gbfs and bfws in turn within one time limit, 1 step of gbfs then 4 of bfws, each on "
+        "its own states; the first plan found ends the run, a part that runs out of states "
+        "proves there is none; turns counted in steps, so a run is the same on any machine",
+        "FF + landmark count (unit costs), novelty", K::Satisficing, false},
+       [](const Task& t, const SearchOptions& o) {
+         return detail::makePortfolio(t, detail::defaultPortfolio(), o.costBound);
+       }},
       {{"gbfs",
         "lazy greedy best-first alternating FF and landmark-count queues, preferred operators in "
         "boosted queues (LAMA's first iteration), plus a novelty queue: successors ordered by "
@@ -129,7 +166,7 @@ const PlannerInfo* findPlanner(std::string_view name) {
 }
 
 const std::string& defaultPlanner() {
-  static const std::string name = "gbfs";
+  static const std::string name = "portfolio";
   return name;
 }
 
