@@ -165,10 +165,11 @@ TEST(Cli, ListPlannersNeedsNoFilesAndTheReadmeTableIsItsOutput) {
   const auto end = readme.find("\n\n", begin);
   ASSERT_NE(end, std::string::npos);
   EXPECT_EQ(readme.substr(begin, end + 1 - begin), md.out);
-  // The --planner help names every planner and the default.
+  // The --planner help names every planner and the default (portfolio since
+  // issue 17; gbfs before).
   const CliRun help = run("solve --help");
   EXPECT_NE(help.out.find("--list-planners"), std::string::npos) << help.out;
-  EXPECT_NE(help.out.find("default gbfs"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("default portfolio"), std::string::npos) << help.out;
 }
 
 #if !TASP_SANITIZED  // ASan reserves terabytes of address space: RLIMIT_AS breaks it
