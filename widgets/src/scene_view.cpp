@@ -1,8 +1,11 @@
 #include "tasp/widgets/scene_view.hpp"
 
+#include <QHBoxLayout>
 #include <QKeyEvent>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QToolButton>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -30,6 +33,7 @@
 #include <osg/MatrixTransform>
 #include <osg/ShapeDrawable>
 #include <osgGA/TrackballManipulator>
+#include <osgText/Text>
 #include <osgUtil/LineSegmentIntersector>
 #include <osgUtil/PolytopeIntersector>
 #include <osgUtil/SmoothingVisitor>
@@ -55,6 +59,19 @@ constexpr osg::Node::NodeMask kPickableMask = 0x1;
 constexpr osg::Node::NodeMask kDecorationMask = 0x2;
 // The drag handle: picked on its own, before anything else.
 constexpr osg::Node::NodeMask kHandleMask = 0x4;
+
+// Static bodies faded because they hide the story: drawn, bounded, never
+// picked (picking traverses kPickableMask only).
+constexpr osg::Node::NodeMask kFadedMask = 0x8;
+// What bounds are computed over: bodies, faded or not; not the grid, the
+// labels, the frames' axes or the handle.
+constexpr osg::Node::NodeMask kBodyMask = kPickableMask | kFadedMask;
+
+// The goal's objects: a clear green, unlike the muted palette, the
+// red-orange highlight and the blue envelopes.
+constexpr std::array<float, 3> kGoalColour{0.22f, 0.80f, 0.32f};
+// How much of a faded wall is left.
+constexpr float kFadedAlpha = 0.18f;
 
 // Vertical field of view of the camera, degrees.
 constexpr double kFovY = 35.0;
@@ -153,10 +170,8 @@ osg::ref_ptr<osg::Geode> makeGrid(double x0, double y0, double x1, double y1) {
 // Frames the box `bounds` from the 3/4 view direction `toEye` (unit): the
 // smallest distance at which every corner is inside the view frustum.
 std::pair<osg::Vec3d, osg::Vec3d> frame(const osg::BoundingBox& bounds, double aspect,
-                                        bool fromAbove = false) {
+                                        osg::Vec3d toEye) {
   const osg::Vec3d centre = bounds.center();
-  // The 3/4 view; or nearly straight down, which no wall stands in front of.
-  osg::Vec3d toEye = fromAbove ? osg::Vec3d(-0.12, -0.3, 0.95) : osg::Vec3d(-0.55, -0.85, 0.72);
   toEye.normalize();
   const osg::Vec3d zUp(0, 0, 1);
   osg::Vec3d right = zUp ^ toEye;  // points to the camera's right
@@ -174,6 +189,41 @@ std::pair<osg::Vec3d, osg::Vec3d> frame(const osg::BoundingBox& bounds, double a
   distance *= 1.05;  // a margin, so the scene does not touch the border
   return {centre + toEye * distance, centre};
 }
+
+// The 3/4 view; or nearly straight down, which no wall stands in front of.
+osg::Vec3d defaultDirection(bool fromAbove) {
+  return fromAbove ? osg::Vec3d(-0.12, -0.3, 0.95) : osg::Vec3d(-0.55, -0.85, 0.72);
+}
+
+// Whether the segment a-b passes through the box (slab test).
+bool segmentHitsBox(const osg::Vec3d& a, const osg::Vec3d& b, const osg::BoundingBox& box) {
+  double t0 = 0, t1 = 1;
+  const osg::Vec3d d = b - a;
+  for (int i = 0; i < 3; ++i) {
+    const double lo = box._min[i], hi = box._max[i];
+    if (std::abs(d[i]) < 1e-12) {
+      if (a[i] < lo || a[i] > hi) return false;
+      continue;
+    }
+    double u = (lo - a[i]) / d[i], v = (hi - a[i]) / d[i];
+    if (u > v) std::swap(u, v);
+    t0 = std::max(t0, u);
+    t1 = std::min(t1, v);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// World bounds of a subtree's bodies (not its labels, axes or handle).
+osg::BoundingBox bodyBounds(osg::Node& node) {
+  osg::ComputeBoundsVisitor cbv;
+  cbv.setTraversalMask(kBodyMask);
+  node.accept(cbv);
+  return cbv.getBoundingBox();
+}
+
+// RGB axes of a frame, `length` long: decoration, never picked or bounded.
+osg::ref_ptr<osg::Geode> makeAxes(float length);
 
 // Draws a subtree translucent in one colour: blended, sorted back to front
 // in the transparent bin, and without writing depth so that what is behind
@@ -205,6 +255,33 @@ osg::ref_ptr<osg::Geometry> makeLines(const std::vector<osg::Vec3>& points,
   g->setColorArray(c, c->size() == 1 ? osg::Array::BIND_OVERALL : osg::Array::BIND_PER_VERTEX);
   g->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, static_cast<GLsizei>(v->size())));
   return g;
+}
+
+osg::ref_ptr<osg::Geode> makeAxes(float length) {
+  const osg::Vec4 red(1, 0.1f, 0.1f, 1), green(0.1f, 1, 0.1f, 1), blue(0.15f, 0.35f, 1, 1);
+  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+  geode->addDrawable(makeLines({osg::Vec3(), osg::Vec3(length, 0, 0), osg::Vec3(),
+                                osg::Vec3(0, length, 0), osg::Vec3(), osg::Vec3(0, 0, length)},
+                               {red, red, green, green, blue, blue}));
+  osg::StateSet* ss = geode->getOrCreateStateSet();
+  ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  ss->setAttributeAndModes(new osg::LineWidth(2.0f));
+  // Inside a link's casing the frame is the point: draw it over the bodies.
+  ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+  ss->setRenderBinDetails(90, "RenderBin");
+  geode->setNodeMask(kDecorationMask);
+  return geode;
+}
+
+// The font of the labels: DejaVu Sans where Debian puts it, else OSG's
+// built-in bitmap font (coarse, but always there).
+osg::ref_ptr<osgText::Font> labelFont() {
+  static osg::ref_ptr<osgText::Font> font = [] {
+    osg::ref_ptr<osgText::Font> f =
+        osgText::readRefFontFile("/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf");
+    return f.valid() ? f : osgText::Font::getDefaultFont();
+  }();
+  return font;
 }
 
 // A torus around the z axis (a rotation ring of the handle), as triangles
@@ -339,6 +416,29 @@ struct SceneView::Impl {
   QPointF pressPos;
   bool leftPressed = false;
   bool dragged = false;
+
+  SceneStory story;
+  std::vector<Overlay> overlayList;  // kept for rebuilds (display toggles)
+  // Per object, in scene order: the group holding its material (the goal
+  // colour or the palette's), and the one that fades it.
+  std::vector<osg::ref_ptr<osg::Group>> objectColour;
+  std::vector<osg::ref_ptr<osg::Group>> objectFade;
+  std::vector<osg::ref_ptr<osg::StateSet>> fadedState;
+  std::vector<osg::ref_ptr<osg::Material>> paletteMaterial;
+  osg::ref_ptr<osg::Material> goalMaterial = makeMaterial(kGoalColour);
+  bool fadeOccluders = true;
+  std::vector<std::string> faded;
+  bool followRobot = false;
+  std::optional<osg::Vec3d> followFrom;
+  bool labelsShown = false;
+  bool collisionShown = false;
+  bool framesShown = false;
+  osg::ref_ptr<osg::Group> labels;  // decoration: one text per labelled part
+  std::vector<std::pair<osg::ref_ptr<osg::Node>, osg::ref_ptr<osgText::Text>>> labelled;
+
+  QWidget* banner = nullptr;
+  QLabel* bannerText = nullptr;
+  QToolButton* bannerClear = nullptr;
   QMetaObject::Connection contextGone;
   bool initialised = false;  // initializeGL ran once: a later one is a new context
 
@@ -399,6 +499,13 @@ struct SceneView::Impl {
     root->addChild(overlays);
     handle = makeHandle(handleNames);
     root->addChild(handle);
+    labels = new osg::Group;
+    labels->setNodeMask(kDecorationMask);
+    osg::StateSet* ls = labels->getOrCreateStateSet();
+    ls->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+    ls->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);  // names stay readable
+    ls->setRenderBinDetails(95, "RenderBin");
+    root->addChild(labels);
 
     osg::StateSet* rs = root->getOrCreateStateSet();
     // Mesh scales and link transforms need not be rigid: keep normals unit.
@@ -482,8 +589,8 @@ struct SceneView::Impl {
 
   // A link shows its visual elements; one that has none but collides shows
   // its collision geometry, so that nothing the checker sees is invisible.
-  static const std::vector<ts::Geometry>& shownGeometry(const ts::Link& link) {
-    return link.visuals.empty() ? link.collisions : link.visuals;
+  [[nodiscard]] const std::vector<ts::Geometry>& shownGeometry(const ts::Link& link) const {
+    return collisionShown || link.visuals.empty() ? link.collisions : link.visuals;
   }
 
   static osg::ref_ptr<osg::Group> colouredGroup(std::size_t index) {
@@ -496,6 +603,12 @@ struct SceneView::Impl {
     content->removeChildren(0, content->getNumChildren());
     robots.clear();
     objects.clear();
+    objectColour.clear();
+    objectFade.clear();
+    fadedState.clear();
+    paletteMaterial.clear();
+    faded.clear();
+    followFrom.reset();
     pickNames.clear();
     byName.clear();
     highlightedNodes.clear();
@@ -523,6 +636,7 @@ struct SceneView::Impl {
           osg::ref_ptr<osg::MatrixTransform> xf = new osg::MatrixTransform;
           for (const ts::Geometry& g : shownGeometry(link))
             if (auto node = makeVisual(g, ts::Transform{})) xf->addChild(node);
+          if (framesShown) xf->addChild(makeAxes(0.1f));
           const std::string name = robot.name + "/" + link.name;
           pickNames[xf.get()] = name;
           byName[name] = xf;
@@ -534,14 +648,24 @@ struct SceneView::Impl {
     }
 
     for (const ts::SceneObject& object : scene->objects) {
-      osg::ref_ptr<osg::Group> coloured = colouredGroup(colour++);
+      const auto& rgb = kPalette[colour++ % kPalette.size()];
+      osg::ref_ptr<osg::Group> coloured = new osg::Group;
+      paletteMaterial.push_back(makeMaterial(rgb));
+      coloured->getOrCreateStateSet()->setAttributeAndModes(paletteMaterial.back());
+      osg::ref_ptr<osg::Group> fade = new osg::Group;
+      osg::ref_ptr<osg::StateSet> fadedSs = new osg::StateSet;
+      makeTranslucent(fadedSs.get(), {rgb[0], rgb[1], rgb[2], kFadedAlpha});
       osg::ref_ptr<osg::MatrixTransform> xf = new osg::MatrixTransform;
-      coloured->addChild(xf);
+      fade->addChild(xf);
+      coloured->addChild(fade);
       content->addChild(coloured);
+      objectColour.push_back(coloured);
+      objectFade.push_back(fade);
+      fadedState.push_back(fadedSs);
       bool shown = false;
       // An object read from a URDF keeps the URDF's visuals in its model;
       // `geometry` holds the collision shapes.
-      if (object.model) {
+      if (object.model && !collisionShown) {
         std::vector<ts::Transform> poses;
         object.model->forwardKinematics(ts::Transform{}, std::span<const double>{}, poses);
         const auto& links = object.model->links();
@@ -555,13 +679,175 @@ struct SceneView::Impl {
       if (!shown)
         for (const ts::Geometry& g : object.geometry)
           if (auto node = makeVisual(g, ts::Transform{})) xf->addChild(node);
+      if (framesShown) xf->addChild(makeAxes(0.2f));
       pickNames[xf.get()] = object.name;
       byName[object.name] = xf;
       objects.push_back(xf);
     }
 
+    applyStoryColours();
+    buildLabels();
     apply(ts::SceneState(scene));
     applyHighlight();
+  }
+
+  // Builds the drawing again with the same state, highlight, handle and
+  // overlays (after a display toggle); the camera stays.
+  void rebuild() {
+    const std::optional<ts::SceneState> state = lastState;
+    const std::string keep = manipulated;
+    const std::vector<Overlay> keepOverlays = overlayList;
+    build(scene);
+    if (state) apply(*state);
+    setManipulated(keep);
+    setOverlays(keepOverlays);
+  }
+
+  [[nodiscard]] bool inGoal(const std::string& name) const {
+    return std::find(story.goal.begin(), story.goal.end(), name) != story.goal.end();
+  }
+
+  void applyStoryColours() {
+    if (!scene) return;
+    for (std::size_t k = 0; k < objectColour.size(); ++k)
+      objectColour[k]->getOrCreateStateSet()->setAttributeAndModes(
+          inGoal(scene->objects[k].name) ? goalMaterial : paletteMaterial[k]);
+  }
+
+  // The robot the view is about: the story's, else the first one that is
+  // not furniture.
+  [[nodiscard]] std::optional<int> storyRobot() const {
+    if (!scene) return std::nullopt;
+    if (!story.robot.empty()) return scene->findRobot(story.robot);
+    for (std::size_t r = 0; r < scene->robots.size(); ++r)
+      if (!scene->robots[r].articulated) return static_cast<int>(r);
+    return std::nullopt;
+  }
+
+  // What the story's camera must see: the robot and the goal's objects.
+  [[nodiscard]] std::vector<std::string> storyParts() const {
+    std::vector<std::string> parts;
+    if (const auto r = storyRobot())
+      parts.push_back(scene->robots[static_cast<std::size_t>(*r)].name);
+    for (const std::string& g : story.goal)
+      if (byName.count(g)) parts.push_back(g);
+    return parts;
+  }
+
+  void buildLabels() {
+    labels->removeChildren(0, labels->getNumChildren());
+    labelled.clear();
+    if (!scene || !labelsShown) return;
+    std::vector<std::string> names;
+    auto add = [&](const std::string& n) {
+      if (byName.count(n) && std::find(names.begin(), names.end(), n) == names.end())
+        names.push_back(n);
+    };
+    if (const auto r = storyRobot()) add(scene->robots[static_cast<std::size_t>(*r)].name);
+    for (const std::string& n : story.goal) add(n);
+    for (const std::string& n : story.named) add(n);
+    if (story.named.empty()) {
+      for (const auto& r : scene->robots) add(r.name);
+      for (const auto& o : scene->objects) add(o.name);
+    }
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    for (const std::string& n : names) {
+      osg::ref_ptr<osgText::Text> text = new osgText::Text;
+      text->setFont(labelFont());
+      text->setText(n);
+      text->setCharacterSizeMode(osgText::Text::SCREEN_COORDS);
+      text->setCharacterSize(15.0f);
+      text->setAxisAlignment(osgText::Text::SCREEN);
+      text->setAlignment(osgText::Text::CENTER_BOTTOM);
+      const auto& c = inGoal(n) ? kGoalColour : std::array<float, 3>{0.95f, 0.95f, 0.95f};
+      text->setColor(osg::Vec4(c[0], c[1], c[2], 1.0f));
+      text->setBackdropType(osgText::Text::OUTLINE);
+      text->setBackdropColor(osg::Vec4(0.05f, 0.05f, 0.08f, 1.0f));
+      text->setDataVariance(osg::Object::DYNAMIC);
+      geode->addDrawable(text);
+      labelled.emplace_back(byName.at(n), text);
+    }
+    labels->addChild(geode);
+  }
+
+  // Each label just above the top of its part, where the part is now.
+  void placeLabels() {
+    for (auto& [node, text] : labelled) {
+      const osg::BoundingBox b = bodyBounds(*node);
+      if (!b.valid()) continue;
+      text->setPosition(osg::Vec3(b.center().x(), b.center().y(), b.zMax() + 0.05f));
+    }
+  }
+
+  // Static bodies that stand between `eye` and the centre of any of the
+  // story's parts: objects that are neither movable nor in the goal.
+  [[nodiscard]] std::vector<std::size_t> occluders(const osg::Vec3d& eye) const {
+    std::vector<std::size_t> out;
+    if (!scene) return out;
+    std::vector<osg::Vec3d> targets;
+    for (const std::string& name : storyParts()) {
+      const osg::BoundingBox b = bodyBounds(*byName.at(name));
+      if (!b.valid()) continue;
+      targets.push_back(b.center());
+      // The top too: a robot seen over a wall is seen.
+      targets.emplace_back(b.center().x(), b.center().y(), b.zMax() - 0.02 * (b.zMax() - b.zMin()));
+    }
+    for (std::size_t k = 0; k < objects.size(); ++k) {
+      const ts::SceneObject& o = scene->objects[k];
+      if (o.movable || inGoal(o.name)) continue;
+      const osg::BoundingBox box = bodyBounds(*objects[k]);
+      if (!box.valid()) continue;
+      for (const osg::Vec3d& t : targets)
+        if (!box.contains(t) && segmentHitsBox(eye, t, box)) {
+          out.push_back(k);
+          break;
+        }
+    }
+    return out;
+  }
+
+  // Fades what hides the story from the camera now, un-fades the rest.
+  void updateFading() {
+    std::vector<std::size_t> now;
+    if (fadeOccluders) now = occluders(manipulator->getMatrix().getTrans());
+    faded.clear();
+    for (std::size_t k = 0; k < objectFade.size(); ++k) {
+      const bool on = std::find(now.begin(), now.end(), k) != now.end();
+      objectFade[k]->setStateSet(on ? fadedState[k].get() : nullptr);
+      objectFade[k]->setNodeMask(on ? kFadedMask : ~0u);
+      if (on) faded.push_back(scene->objects[k].name);
+    }
+  }
+
+  // The direction the story is seen from: of eight headings round it at
+  // 50 degrees above the ground, the one whose eye has the fewest static
+  // bodies in front of the robot and the goal's objects; between equals,
+  // the one most nearly behind the robot.
+  [[nodiscard]] osg::Vec3d storyDirection(const osg::BoundingBox& bounds, double aspect) const {
+    osg::Vec3d heading(1, 0, 0);
+    if (const auto r = storyRobot(); r && lastState) {
+      const ts::Transform base = lastState->basePose(*r);
+      const ts::Vec3 x = base.rotation * ts::Vec3{1, 0, 0};
+      if (std::hypot(x.x, x.y) > 1e-6) heading = osg::Vec3d(x.x, x.y, 0);
+    }
+    heading.normalize();
+    const double elevation = osg::DegreesToRadians(50.0);
+    osg::Vec3d best = defaultDirection(false);
+    std::size_t bestBlocked = ~std::size_t{0};
+    double bestBehind = -2;
+    for (int i = 0; i < 8; ++i) {
+      const double a = osg::PI / 4 * i;
+      const osg::Vec3d dir(std::cos(elevation) * std::cos(a), std::cos(elevation) * std::sin(a),
+                           std::sin(elevation));
+      const std::size_t blocked = occluders(frame(bounds, aspect, dir).first).size();
+      const double behind = -(dir * heading) / std::cos(elevation);
+      if (blocked < bestBlocked || (blocked == bestBlocked && behind > bestBehind + 1e-9)) {
+        best = dir;
+        bestBlocked = blocked;
+        bestBehind = behind;
+      }
+    }
+    return best;
   }
 
   [[nodiscard]] bool compatible(const ts::SceneState& state) const {
@@ -590,6 +876,19 @@ struct SceneView::Impl {
       objects[o]->setMatrix(toOsg(state.objectPose(static_cast<int>(o))));
     lastState = state;
     placeHandle();
+    if (labelsShown) placeLabels();
+    follow();
+  }
+
+  // Moves the camera by as much as the followed robot's base moved.
+  void follow() {
+    if (!followRobot || !lastState) return;
+    const auto r = storyRobot();
+    if (!r) return;
+    const ts::Vec3 t = lastState->basePose(*r).translation;
+    const osg::Vec3d now(t.x, t.y, t.z);
+    if (followFrom) manipulator->setCenter(manipulator->getCenter() + (now - *followFrom));
+    followFrom = now;
   }
 
   // The world pose of a robot's base or an object in the shown state.
@@ -621,9 +920,7 @@ struct SceneView::Impl {
     auto it = byName.find(name);
     if (it != byName.end()) {
       // Long enough to grab, short enough not to hide the neighbourhood.
-      osg::ComputeBoundsVisitor cbv;
-      it->second->accept(cbv);
-      const osg::BoundingBox box = cbv.getBoundingBox();
+      const osg::BoundingBox box = bodyBounds(*it->second);
       const double r = box.valid() ? static_cast<double>(box.radius()) : 0.2;
       handleLength = std::clamp(r * 1.3, 0.25, 1.2);
     }
@@ -662,6 +959,7 @@ struct SceneView::Impl {
   }
 
   void setOverlays(const std::vector<Overlay>& list) {
+    overlayList = list;
     overlays->removeChildren(0, overlays->getNumChildren());
     overlayCount = list.size();
     for (const Overlay& o : list) {
@@ -747,9 +1045,7 @@ struct SceneView::Impl {
   }
 
   [[nodiscard]] osg::BoundingBox contentBounds() const {
-    osg::ComputeBoundsVisitor cbv;
-    content->accept(cbv);
-    osg::BoundingBox box = cbv.getBoundingBox();
+    osg::BoundingBox box = bodyBounds(*content);
     if (!box.valid() || box.radius() < 1e-6) box.set(-1, -1, 0, 1, 1, 1);
     return box;
   }
@@ -762,15 +1058,13 @@ struct SceneView::Impl {
       if (it == byName.end()) continue;
       // Every named node's parents carry no transform, so the visitor,
       // which applies the node's own pose, yields world bounds.
-      osg::ComputeBoundsVisitor cbv;
-      it->second->accept(cbv);
-      box.expandBy(cbv.getBoundingBox());
+      box.expandBy(bodyBounds(*it->second));
     }
     return box.valid() ? box : contentBounds();
   }
 
-  void home(double aspect, const osg::BoundingBox& bounds, bool fromAbove = false) {
-    const auto [eye, centre] = frame(bounds, aspect, fromAbove);
+  void home(double aspect, const osg::BoundingBox& bounds, const osg::Vec3d& toEye) {
+    const auto [eye, centre] = frame(bounds, aspect, toEye);
     manipulator->setHomePosition(eye, centre, osg::Vec3d(0, 0, 1));
     manipulator->home(0.0);
   }
@@ -792,6 +1086,29 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_u
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(false);
   setMinimumSize(64, 64);
+  // The banner is a child widget over the GL picture: it is no part of
+  // the scene (a grab() of the view does not show it).
+  impl_->banner = new QWidget(this);
+  impl_->banner->setObjectName("sceneViewBanner");
+  impl_->banner->setAutoFillBackground(true);
+  QPalette pal = impl_->banner->palette();
+  pal.setColor(QPalette::Window, QColor(0x6b, 0x3a, 0x10));
+  pal.setColor(QPalette::WindowText, Qt::white);
+  impl_->banner->setPalette(pal);
+  auto* row = new QHBoxLayout(impl_->banner);
+  row->setContentsMargins(8, 3, 4, 3);
+  impl_->bannerText = new QLabel(impl_->banner);
+  impl_->bannerText->setTextFormat(Qt::PlainText);
+  impl_->bannerClear = new QToolButton(impl_->banner);
+  impl_->bannerClear->setText(tr("Clear"));
+  impl_->bannerClear->setToolTip(tr("Back to the plan at the timeline's time"));
+  row->addWidget(impl_->bannerText, 1);
+  row->addWidget(impl_->bannerClear);
+  impl_->banner->hide();
+  connect(impl_->bannerClear, &QToolButton::clicked, this, [this] {
+    setBanner({});
+    Q_EMIT bannerCleared();
+  });
 }
 
 SceneView::~SceneView() {
@@ -875,12 +1192,164 @@ QString SceneView::handleAt(const QPointF& pos) {
   return {};
 }
 
-void SceneView::resetView() { focusOn({}); }
+void SceneView::resetView() {
+  const double aspect = height() > 0 ? static_cast<double>(width()) / height() : 1.0;
+  const std::vector<std::string> parts =
+      impl_->story.empty() ? std::vector<std::string>{} : impl_->storyParts();
+  if (parts.empty()) {
+    focusOn({});
+    return;
+  }
+  const osg::BoundingBox bounds = impl_->partBounds(parts);
+  impl_->home(aspect, bounds, impl_->storyDirection(bounds, aspect));
+  update();
+}
 
 void SceneView::focusOn(const std::vector<std::string>& names, bool fromAbove) {
   impl_->home(height() > 0 ? static_cast<double>(width()) / height() : 1.0,
-              impl_->partBounds(names), fromAbove);
+              impl_->partBounds(names), defaultDirection(fromAbove));
   update();
+}
+
+void SceneView::setStory(const SceneStory& story) {
+  impl_->story = story;
+  impl_->applyStoryColours();
+  impl_->buildLabels();
+  if (impl_->labelsShown) impl_->placeLabels();
+  impl_->followFrom.reset();
+  impl_->follow();
+  resetView();
+}
+
+const SceneStory& SceneView::story() const { return impl_->story; }
+
+void SceneView::frameSelected() {
+  std::vector<std::string> names = impl_->highlighted;
+  if (names.empty() && !impl_->manipulated.empty()) names = {impl_->manipulated};
+  if (names.empty()) names = impl_->storyParts();
+  const osg::Matrixd m = impl_->manipulator->getMatrix();
+  osg::Vec3d toEye = m.getTrans() - impl_->manipulator->getCenter();
+  if (toEye.length2() < 1e-12) toEye = defaultDirection(false);
+  impl_->home(height() > 0 ? static_cast<double>(width()) / height() : 1.0,
+              impl_->partBounds(names), toEye);
+  update();
+}
+
+void SceneView::setFollowRobot(bool on) {
+  impl_->followRobot = on;
+  impl_->followFrom.reset();
+  impl_->follow();  // remembers where the robot is now
+}
+
+bool SceneView::followsRobot() const { return impl_->followRobot; }
+
+void SceneView::lookAt(const std::array<double, 3>& eye, const std::array<double, 3>& centre) {
+  impl_->manipulator->setTransformation(osg::Vec3d(eye[0], eye[1], eye[2]),
+                                        osg::Vec3d(centre[0], centre[1], centre[2]),
+                                        osg::Vec3d(0, 0, 1));
+  update();
+}
+
+std::optional<std::array<double, 3>> SceneView::worldAt(const QPointF& pos) {
+  osg::Camera* camera = impl_->viewer->getCamera();
+  if (!camera->getViewport()) return std::nullopt;
+  camera->setViewMatrix(impl_->manipulator->getInverseMatrix());
+  const double dpr = devicePixelRatioF();
+  const double x = pos.x() * dpr, y = (height() - pos.y()) * dpr;
+  osg::ref_ptr<osgUtil::LineSegmentIntersector> picker =
+      new osgUtil::LineSegmentIntersector(osgUtil::Intersector::WINDOW, x, y);
+  osgUtil::IntersectionVisitor visitor(picker);
+  visitor.setTraversalMask(kPickableMask);
+  visitor.apply(*camera);
+  if (picker->containsIntersections()) {
+    const osg::Vec3d p = picker->getFirstIntersection().getWorldIntersectPoint();
+    return std::array<double, 3>{p.x(), p.y(), p.z()};
+  }
+  // The ground: where the ray through the pixel crosses z = 0.
+  const osg::Matrixd toWindow = camera->getViewMatrix() * camera->getProjectionMatrix() *
+                                camera->getViewport()->computeWindowMatrix();
+  const osg::Matrixd fromWindow = osg::Matrixd::inverse(toWindow);
+  const osg::Vec3d nearP = osg::Vec3d(x, y, 0) * fromWindow;
+  const osg::Vec3d farP = osg::Vec3d(x, y, 1) * fromWindow;
+  const double dz = nearP.z() - farP.z();
+  if (std::abs(dz) < 1e-12) return std::nullopt;
+  const double t = nearP.z() / dz;
+  if (t < 0 || t > 1) return std::nullopt;
+  const osg::Vec3d g = nearP + (farP - nearP) * t;
+  return std::array<double, 3>{g.x(), g.y(), 0.0};
+}
+
+std::optional<WorldBox> SceneView::bounds(const std::vector<std::string>& names) const {
+  osg::BoundingBox box;
+  for (const std::string& name : names) {
+    auto it = impl_->byName.find(name);
+    if (it != impl_->byName.end()) box.expandBy(bodyBounds(*it->second));
+  }
+  if (!box.valid()) return std::nullopt;
+  return WorldBox{box.xMin(), box.yMin(), box.zMin(), box.xMax(), box.yMax(), box.zMax()};
+}
+
+void SceneView::setFadeOccluders(bool on) {
+  impl_->fadeOccluders = on;
+  update();
+}
+
+std::vector<std::string> SceneView::fadedParts() const { return impl_->faded; }
+
+void SceneView::setLabelsShown(bool on) {
+  impl_->labelsShown = on;
+  impl_->buildLabels();
+  impl_->placeLabels();
+  update();
+}
+
+bool SceneView::labelsShown() const { return impl_->labelsShown; }
+
+void SceneView::setCollisionGeometryShown(bool on) {
+  if (impl_->collisionShown == on) return;
+  impl_->collisionShown = on;
+  impl_->rebuild();
+  update();
+}
+
+bool SceneView::collisionGeometryShown() const { return impl_->collisionShown; }
+
+void SceneView::setFramesShown(bool on) {
+  if (impl_->framesShown == on) return;
+  impl_->framesShown = on;
+  impl_->rebuild();
+  update();
+}
+
+bool SceneView::framesShown() const { return impl_->framesShown; }
+
+bool SceneView::isMovable(const std::string& name) const {
+  const auto& scene = impl_->scene;
+  if (!scene) return false;
+  const std::string part = name.substr(0, name.find('/'));
+  if (const auto r = scene->findRobot(part))
+    return !scene->robots[static_cast<std::size_t>(*r)].articulated;
+  if (const auto o = scene->findObject(part))
+    return scene->objects[static_cast<std::size_t>(*o)].movable;
+  return false;
+}
+
+void SceneView::setBanner(const QString& text) {
+  impl_->bannerText->setText(text);
+  impl_->banner->setVisible(!text.isEmpty());
+  if (!text.isEmpty()) {
+    impl_->banner->setGeometry(0, 0, width(), impl_->banner->sizeHint().height());
+    impl_->banner->raise();
+  }
+}
+
+QString SceneView::banner() const { return impl_->bannerText->text(); }
+
+QToolButton* SceneView::bannerClearButton() const { return impl_->bannerClear; }
+
+void SceneView::resizeEvent(QResizeEvent* event) {
+  QOpenGLWidget::resizeEvent(event);
+  impl_->banner->setGeometry(0, 0, width(), impl_->banner->sizeHint().height());
 }
 
 QString SceneView::pickAt(const QPointF& pos) {
@@ -953,6 +1422,9 @@ void SceneView::paintGL() {
   // QOpenGLWidget draws into its own framebuffer object, which changes when
   // the widget is resized; OSG binds this one back after render-to-texture.
   impl_->window->setDefaultFboId(defaultFramebufferObject());
+  // The camera is where the manipulator puts it only once frame() runs;
+  // what hides the story is judged from there.
+  impl_->updateFading();
   impl_->viewer->frame();
 }
 
@@ -1071,10 +1543,21 @@ void SceneView::mouseReleaseEvent(QMouseEvent* event) {
 void SceneView::wheelEvent(QWheelEvent* event) {
   const int dy = event->angleDelta().y();
   if (dy == 0) return;
-  // Wheel forward zooms in, as in RViz and most CAD tools; OSG's orbit
-  // manipulators zoom out on SCROLL_UP, hence the swap.
-  impl_->window->getEventQueue()->mouseScroll(dy > 0 ? osgGA::GUIEventAdapter::SCROLL_DOWN
-                                                     : osgGA::GUIEventAdapter::SCROLL_UP);
+  // Wheel forward zooms in, as in RViz and most CAD tools, towards the
+  // point under the cursor: the camera's centre and eye both move towards
+  // it by the same factor (a scaling about that point), so it stays where
+  // it is drawn. Nothing under the cursor, not even the ground: towards
+  // the view's centre.
+  const double factor = std::pow(0.85, dy / 120.0);
+  osgGA::TrackballManipulator& m = *impl_->manipulator;
+  const osg::Vec3d centre = m.getCenter();
+  osg::Vec3d target = centre;
+  if (const auto p = worldAt(event->position())) target = osg::Vec3d((*p)[0], (*p)[1], (*p)[2]);
+  const double distance = m.getDistance() * factor;
+  if (distance > 0.05 && distance < 400) {
+    m.setCenter(target + (centre - target) * factor);
+    m.setDistance(distance);
+  }
   event->accept();
   update();
 }
@@ -1083,6 +1566,12 @@ void SceneView::keyPressEvent(QKeyEvent* event) {
   // Space returns to the framing view, as in OSG's own viewers.
   if (event->key() == Qt::Key_Space) {
     resetView();
+    event->accept();
+    return;
+  }
+  // F frames the selection, as in Blender, Unity and RViz.
+  if (event->key() == Qt::Key_F && event->modifiers() == Qt::NoModifier) {
+    frameSelected();
     event->accept();
     return;
   }

@@ -30,6 +30,10 @@
 #include <vector>
 
 #include "tasp/scene/transform.hpp"
+#include "tasp/widgets/scene_story.hpp"
+
+class QLabel;
+class QToolButton;
 
 namespace tasp::scene {
 class Scene;
@@ -56,6 +60,9 @@ struct Overlay {
   std::shared_ptr<const tasp::scene::SceneState> state;
   std::vector<std::string> parts;
 };
+
+// An axis-aligned box in world coordinates: min x, y, z, max x, y, z.
+using WorldBox = std::array<double, 6>;
 
 class SceneView : public QOpenGLWidget {
   Q_OBJECT
@@ -101,8 +108,66 @@ class SceneView : public QOpenGLWidget {
   // for tests that drag it.
   [[nodiscard]] std::optional<std::array<double, 4>> handleFrame() const;
 
-  // Back to the 3/4 view that frames the whole scene.
+  // What the scene is about (see scene_story.hpp). The framing view then
+  // shows the robot and the goal's objects, from above and from the side
+  // where the fewest static bodies stand in front of them (behind the
+  // robot when several sides are as good), instead of the whole scene; the
+  // goal's objects are drawn in their own colour (kGoalColour) and the
+  // named parts get labels when labels are shown. An empty story: the
+  // whole scene from a 3/4 view. Kept across setScene; re-frames the view.
+  void setStory(const SceneStory& story);
+  [[nodiscard]] const SceneStory& story() const;
+
+  // Back to the framing view (the story's, see setStory; else the 3/4 view
+  // that frames the whole scene).
   void resetView();
+  // F: frames the highlighted parts, else the part with the handle, else
+  // the story, keeping the current view direction.
+  void frameSelected();
+  // While on, every setState moves the camera by as much as the story's
+  // robot's base moved, so that the robot stays where it is on screen
+  // during playback. Off by default.
+  void setFollowRobot(bool on);
+  [[nodiscard]] bool followsRobot() const;
+  // Places the camera at `eye` looking at `centre` (z up).
+  void lookAt(const std::array<double, 3>& eye, const std::array<double, 3>& centre);
+  // The world point drawn at `pos`: on the first body under it, else on the
+  // ground (z = 0); nullopt when the ray misses both. Wheel zoom moves the
+  // camera towards this point, which therefore stays under the cursor.
+  [[nodiscard]] std::optional<std::array<double, 3>> worldAt(const QPointF& pos);
+  // World bounds of the named parts as drawn now (nullopt: none known).
+  [[nodiscard]] std::optional<WorldBox> bounds(const std::vector<std::string>& names) const;
+
+  // Static bodies (objects that are not movable, and not the goal's)
+  // between the camera and the story's robot or goal objects are drawn
+  // faded and are not picked while they hide them. On by default.
+  void setFadeOccluders(bool on);
+  // The bodies faded in the last frame drawn.
+  [[nodiscard]] std::vector<std::string> fadedParts() const;
+
+  // Names over the story's named parts (all robots, furniture and objects
+  // when the story names none), the goal's in the goal colour.
+  void setLabelsShown(bool on);
+  [[nodiscard]] bool labelsShown() const;
+  // The collision geometry instead of the visual one, for every link and
+  // object.
+  void setCollisionGeometryShown(bool on);
+  [[nodiscard]] bool collisionGeometryShown() const;
+  // RGB axes (x, y, z) at every link's and object's frame.
+  void setFramesShown(bool on);
+  [[nodiscard]] bool framesShown() const;
+
+  // Whether a click may put a move handle on the part (a "robot/link" name
+  // counts as its robot): robots and movable objects; never static objects
+  // (walls, tables) or articulated furniture (a door), which the Scene
+  // panel still places.
+  [[nodiscard]] bool isMovable(const std::string& name) const;
+
+  // A strip across the top of the view ("Viewing attempt ..."), with a
+  // button that clears it; "" hides it.
+  void setBanner(const QString& text);
+  [[nodiscard]] QString banner() const;
+  [[nodiscard]] QToolButton* bannerClearButton() const;
   // The same view direction, framing only the named parts (a robot, the
   // colliding links of a failure); the whole scene when none is known.
   // `fromAbove`: looking nearly straight down instead, so that walls in a
@@ -131,6 +196,8 @@ class SceneView : public QOpenGLWidget {
   // yaw); `finished` on the release that ends the drag.
   void poseDragged(QString name, double x, double y, double z, double roll, double pitch,
                    double yaw, bool finished);
+  // The banner's clear button was pressed (the banner is hidden first).
+  void bannerCleared();
 
  protected:
   void initializeGL() override;
@@ -141,6 +208,7 @@ class SceneView : public QOpenGLWidget {
   void mouseMoveEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   // One step of a handle drag: emits the pose the cursor at `pos` gives.
