@@ -428,6 +428,22 @@ void MainWindow::buildActions() {
     QSettings().setValue("window/dark", on);
   });
   view->addAction(tr("&Reset 3D View"), this, [this] { view_->resetView(); });
+  // The 3D view's own keys (F, Space) work while it has the focus; the
+  // menu shows them without taking them from the editors.
+  view->addAction(tr("&Frame Selected\tF"), this, [this] { view_->frameSelected(); });
+  const auto toggle = [this, view](const QString& text, bool on, auto set) {
+    QAction* a = view->addAction(text);
+    a->setCheckable(true);
+    a->setChecked(on);
+    connect(a, &QAction::toggled, view_, set);
+    return a;
+  };
+  toggle(tr("F&ollow Robot"), view_->followsRobot(), &widgets::SceneView::setFollowRobot);
+  toggle(tr("Fade &Walls in Front of the Robot"), true, &widgets::SceneView::setFadeOccluders);
+  toggle(tr("Object &Labels"), view_->labelsShown(), &widgets::SceneView::setLabelsShown);
+  toggle(tr("&Collision Geometry"), view_->collisionGeometryShown(),
+         &widgets::SceneView::setCollisionGeometryShown);
+  toggle(tr("Frame &Axes"), view_->framesShown(), &widgets::SceneView::setFramesShown);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About TASP Studio"), this, [this] {
@@ -538,6 +554,8 @@ bool MainWindow::openRobot(const widgets::RobotSource& source) {
   inspector_->setPlan(nullptr);
   refinements_->setLog(nullptr);
   view_->setScene(loaded_->scene);
+  view_->setStory({});
+  clearAttempt();
   fillProjectTree();
   resetAuthoring();
   refreshProblems();
@@ -727,7 +745,9 @@ bool MainWindow::openProject(const QString& pathIn) {
   }
   if (auto* d = domainEditor()) tabs_->setCurrentWidget(d);
   view_->setScene(loaded_->scene);
+  view_->setStory(widgets::storyOf(*loaded_));  // frames the robot and the goal
   view_->setHighlighted({});
+  clearAttempt();
   fillProjectTree();
   resetAuthoring();
   refreshProblems();
@@ -1241,6 +1261,9 @@ bool MainWindow::run() {
   settings_ = fresh->project->planner;
   refreshSettingsForm();
   if (view_->scene() != fresh->scene) view_->setScene(fresh->scene);
+  clearAttempt();  // a new run: the last one's attempt is not current
+  // An edited goal is framed; the camera stays while the story does.
+  if (auto story = widgets::storyOf(*fresh); story != view_->story()) view_->setStory(story);
   runAction_->setEnabled(false);
   cancelAction_->setEnabled(true);
   appendLog(tr("run: %1, seed %2").arg(projectPath_).arg(settings_.seed));
@@ -1304,7 +1327,16 @@ void MainWindow::onRunFinished(const widgets::RunOutcome& outcome) {
   Q_EMIT runFinished(r.plan.has_value());
 }
 
+void MainWindow::clearAttempt() {
+  attemptShown_ = false;
+  if (view_->banner().isEmpty()) return;
+  view_->setBanner({});
+  view_->setHighlighted({});
+}
+
 void MainWindow::onTime(double t) {
+  // Scrubbing or playing leaves the attempt: the plan is shown again.
+  if (attemptShown_ && !movingToAttempt_) clearAttempt();
   if (!plan_) return;
   if (auto w = tamp::worldAt(*plan_, t)) view_->setState(*w);
   const int a = timeline_->currentAction();
@@ -1399,6 +1431,20 @@ void MainWindow::showAttempt(int index) {
   const int robot = loaded_->scene && loaded_->project
                         ? loaded_->scene->findRobot(loaded_->project->robot).value_or(-1)
                         : -1;
+  // The timeline moves to the attempt's step (which shows the plan's world
+  // there); the attempt's own world is put over it below.
+  if (plan_ && a.step >= 0 && static_cast<std::size_t>(a.step) < plan_->actions.size()) {
+    movingToAttempt_ = true;
+    timeline_->setAction(a.step);
+    movingToAttempt_ = false;
+  }
+  view_->setBanner(tr("Viewing attempt: %1 step %2, %3 sample %4 (%5)")
+                       .arg(QString::fromStdString(a.action))
+                       .arg(a.step + 1)
+                       .arg(QString::fromStdString(a.skill))
+                       .arg(a.attempt.sample + 1)
+                       .arg(a.attempt.success ? tr("ok") : tr("failed")));
+  attemptShown_ = true;
   const auto& q = a.attempt.configuration;
   if (world && robot >= 0) {
     const auto& inst = loaded_->scene->robots[static_cast<std::size_t>(robot)];
@@ -1543,8 +1589,16 @@ void MainWindow::buildAuthoring() {
   connect(authorTimer_, &QTimer::timeout, this, &MainWindow::reloadEditedDocuments);
 
   // Selection: a click in 3D or a row of the project tree.
-  connect(view_, &widgets::SceneView::picked, this,
-          [this](const QString& name) { authoringSelect(name, {}); });
+  connect(view_, &widgets::SceneView::picked, this, [this](const QString& name) {
+    authoringSelect(name, {});
+    // A click moves only what can move: a wall or a table is selected (the
+    // Scene panel edits it) but gets no handle to be dragged off by mistake.
+    if (!view_->isMovable(name.toStdString())) view_->setManipulated({});
+  });
+  connect(view_, &widgets::SceneView::bannerCleared, this, [this] {
+    clearAttempt();
+    onTime(timeline_->time());
+  });
   connect(projectTree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
     if (!item) return;
     const QString part = item->data(0, Qt::UserRole + 1).toString();

@@ -200,6 +200,8 @@ class MainWindow : public QMainWindow {
   void refreshProblems();
   void jumpTo(const QString& file, int line, int col);
   void onTime(double t);
+  // Leaves a failure's attempt shown by showAttempt: banner and highlight go.
+  void clearAttempt();
   void onRunFinished(const widgets::RunOutcome& outcome);
   void onProgress(const widgets::RunProgress& p);
   void updateTitle();
@@ -231,6 +233,8 @@ class MainWindow : public QMainWindow {
   bool dark_ = false;
   bool trustPrompt_ = true;
   bool trail_ = false;
+  bool attemptShown_ = false;     // the 3D view shows an attempt, not the plan
+  bool movingToAttempt_ = false;  // showAttempt is moving the timeline
   int trailAction_ = -1;
 
   widgets::SceneView* view_ = nullptr;

@@ -147,14 +147,25 @@ class AuthoringTest : public QObject {
     QVERIFY(w.openProject(project_));
     auto* view = w.sceneView();
     QSignalSpy picked(view, &tasp::widgets::SceneView::picked);
-    // Select by a click on the table, as a user does.
+    // A click on the table, a static body, selects it but puts no handle
+    // on it: a wall or a table is not dragged off by a stray click.
     save(view->grab(), "before-click");  // a first frame: the camera has its viewport
-    const auto centre = view->project({1, 1.5, 0.25});
-    QVERIFY(centre);
-    QTest::mouseClick(view, Qt::LeftButton, {}, centre->toPoint());
+    const auto table = view->project({1.2, 1.3, 0.25});
+    QVERIFY(table);
+    QTest::mouseClick(view, Qt::LeftButton, {}, table->toPoint());
     QCOMPARE(picked.count(), 1);
     QCOMPARE(picked.first().first().toString(), QString("f1"));
-    QCOMPARE(QString::fromStdString(view->manipulated()), QString("f1"));
+    QCOMPARE(w.scenePanel()->selected(), QString("f1"));
+    QVERIFY(view->manipulated().empty());
+    QVERIFY(!view->handleFrame());
+    // The eraser on it is movable: a click gives it the handle.
+    view->focusOn({"e1"});
+    const auto centre = view->project({1, 1.5, 0.525});
+    QVERIFY(centre);
+    QTest::mouseClick(view, Qt::LeftButton, {}, centre->toPoint());
+    QCOMPARE(picked.count(), 2);
+    QCOMPARE(picked.last().first().toString(), QString("e1"));
+    QCOMPARE(QString::fromStdString(view->manipulated()), QString("e1"));
     const auto frame = view->handleFrame();
     QVERIFY(frame);
     const QImage withHandle = view->grab();
@@ -173,19 +184,19 @@ class AuthoringTest : public QObject {
     QTest::mouseRelease(view, Qt::LeftButton, {}, (*tip + dir).toPoint());
     QVERIFY(dragged.count() >= 2);
     const auto last = dragged.last();
-    QCOMPARE(last.at(0).toString(), QString("f1"));
+    QCOMPARE(last.at(0).toString(), QString("e1"));
     QVERIFY(last.at(7).toBool());  // finished
     // About one arrow length further along x; y and z unchanged.
     QVERIFY2(std::abs(last.at(1).toDouble() - (1 + len)) < 0.25 * len,
              qPrintable(QString::number(last.at(1).toDouble())));
     QVERIFY(std::abs(last.at(2).toDouble() - 1.5) < 1e-9);
-    QVERIFY(std::abs(last.at(3).toDouble() - 0.25) < 1e-9);
+    QVERIFY(std::abs(last.at(3).toDouble() - 0.525) < 1e-9);
     // The drag went through the Scene panel into the file.
     auto* sceneEditor = w.editorFor(dir_.filePath("scene.yaml"));
     QVERIFY2(sceneEditor->text().contains(
                  "pose: {xyz: [" +
                  QString::fromStdString(tasp::project::yamlNumber(last.at(1).toDouble())) +
-                 ", 1.5, 0.25]}"),
+                 ", 1.5, 0.525]}"),
              qPrintable(sceneEditor->text()));
     save(view->grab(), "handle-dragged");
     // Elsewhere a drag orbits: no pose.

@@ -8,10 +8,12 @@
 #include <QMenu>
 #include <QPlainTextEdit>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSet>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QToolButton>
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <QtTest>
@@ -177,6 +179,17 @@ class StudioTest : public QObject {
     QVERIFY(std::find(hl.begin(), hl.end(), "d1/panel") != hl.end());
     const QImage img = w.sceneView()->grab();
     img.save(QString(TASP_ARTIFACTS) + "/studio-spot-failure.png");
+    // The timeline went to the attempt's step, which the banner names,
+    // and the banner stays until cleared; clearing drops the highlight.
+    const QString banner = w.sceneView()->banner();
+    QVERIFY2(banner.startsWith("Viewing attempt"), qPrintable(banner));
+    const QRegularExpressionMatch step = QRegularExpression(" step (\\d+),").match(banner);
+    QVERIFY2(step.hasMatch(), qPrintable(banner));
+    QCOMPARE(w.timeline()->currentAction(), step.captured(1).toInt() - 1);
+    QVERIFY(w.sceneView()->bannerClearButton()->isVisible());
+    QTest::mouseClick(w.sceneView()->bannerClearButton(), Qt::LeftButton);
+    QVERIFY(w.sceneView()->banner().isEmpty());
+    QVERIFY(w.sceneView()->highlighted().empty());
 
     // The trail of the first Pick is the hand's path: it goes somewhere.
     const auto plan = w.timeline()->plan();
