@@ -1190,8 +1190,10 @@ void MainWindow::onRunFinished(const widgets::RunOutcome& outcome) {
 }
 
 void MainWindow::clearAttempt() {
+  // The banner's Clear hides the banner before it says so: the flag counts.
+  const bool shown = attemptShown_ || !view_->banner().isEmpty();
   attemptShown_ = false;
-  if (view_->banner().isEmpty()) return;
+  if (!shown) return;
   view_->setBanner({});
   view_->setHighlighted({});
 }

@@ -160,6 +160,7 @@ class AuthoringTest : public QObject {
     QVERIFY(!view->handleFrame());
     // The eraser on it is movable: a click gives it the handle.
     view->focusOn({"e1"});
+    (void)view->grab();  // picking uses the near plane of the last frame drawn
     const auto centre = view->project({1, 1.5, 0.525});
     QVERIFY(centre);
     QTest::mouseClick(view, Qt::LeftButton, {}, centre->toPoint());
@@ -213,6 +214,9 @@ class AuthoringTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QVERIFY(w.openProject(project_));
+    // The whole scene in view (the default one frames the robot and the
+    // goal's objects; the widened region reaches past them).
+    w.sceneView()->setStory({});
     auto* projectEditor = w.editorFor(project_);
     QVERIFY(projectEditor);
     const QString original = projectEditor->text();

@@ -137,6 +137,9 @@ class StudioTest : public QObject {
     const auto b0 = tasp::tamp::worldAt(*plan, t0)->basePose(spot).translation;
     const auto b1 = tasp::tamp::worldAt(*plan, t1)->basePose(spot).translation;
     QVERIFY(std::hypot(b1.x - b0.x, b1.y - b0.y) > 0.5);
+    // The default view frames Spot where it starts and the board; Follow
+    // Robot keeps it in view while it drives off.
+    w.sceneView()->setFollowRobot(true);
     for (double f : {t0, t1}) {
       w.timeline()->setTime(f);
       const auto world = tasp::tamp::worldAt(*plan, f);
