@@ -336,8 +336,16 @@ void MainWindow::connectPanels() {
   authorTimer_->setSingleShot(true);
   authorTimer_->setInterval(300);
   connect(authorTimer_, &QTimer::timeout, this, &MainWindow::reloadEditedDocuments);
-  connect(view_, &widgets::SceneView::picked, this,
-          [this](const QString& name) { authoringSelect(name, {}); });
+  connect(view_, &widgets::SceneView::picked, this, [this](const QString& name) {
+    authoringSelect(name, {});
+    // A click moves only what can move: a wall or a table is selected (the
+    // Scene panel edits it) but gets no handle to be dragged off by mistake.
+    if (!view_->isMovable(name.toStdString())) view_->setManipulated({});
+  });
+  connect(view_, &widgets::SceneView::bannerCleared, this, [this] {
+    clearAttempt();
+    onTime(timeline_->time());
+  });
   connect(projectTree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
     if (!item) return;
     const QString part = item->data(0, Qt::UserRole + 1).toString();
