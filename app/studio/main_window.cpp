@@ -13,6 +13,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -24,6 +25,7 @@
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProcess>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QSaveFile>
 #include <QSettings>
@@ -45,6 +47,7 @@
 #include <cstdio>
 
 #include "disk_change_watch.hpp"
+#include "frame_exporter.hpp"
 #include "tasp/common/files.hpp"
 #include "tasp/motion/motion.hpp"
 #include "tasp/project/planner_options.hpp"
@@ -347,13 +350,34 @@ void MainWindow::buildActions() {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Export Frames to Folder"));
     if (dir.isEmpty()) return;
     QString error;
-    const int n = exportFrames(
+    auto* exporter = startFrameExport(
         dir, 0, plan_->duration, 30, true,
         QStandardPaths::findExecutable("ffmpeg").isEmpty() ? QString() : dir + "/plan.mp4", &error);
-    if (n < 0)
+    if (!exporter) {
       QMessageBox::warning(this, tr("Export Frames"), error);
-    else
-      statusBar()->showMessage(tr("Wrote %1 frames to %2").arg(n).arg(dir), 5000);
+      return;
+    }
+    // Window-modal: the window keeps drawing and answering, only its input
+    // waits; Cancel stops the export after the frame being written.
+    auto* dialog = new QProgressDialog(tr("Exporting frames to %1").arg(dir), tr("Cancel"), 0,
+                                       exporter->total(), this);
+    dialog->setWindowModality(Qt::WindowModal);
+    dialog->setMinimumDuration(0);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(exporter, &FrameExporter::progress, dialog, &QProgressDialog::setValue);
+    connect(dialog, &QProgressDialog::canceled, exporter, &FrameExporter::cancel);
+    connect(exporter, &FrameExporter::finished, this,
+            [this, dialog, dir](int n, bool cancelled, const QString& why) {
+              dialog->close();
+              if (!why.isEmpty())
+                QMessageBox::warning(this, tr("Export Frames"), why);
+              else
+                statusBar()->showMessage((cancelled ? tr("Cancelled: wrote %1 frames to %2")
+                                                    : tr("Wrote %1 frames to %2"))
+                                             .arg(n)
+                                             .arg(dir),
+                                         5000);
+            });
   });
   file->addAction(tr("Export Plan &JSON..."), this, [this] {
     if (!plan_) return;
@@ -1354,35 +1378,49 @@ std::vector<std::array<double, 3>> MainWindow::trailOf(int action) const {
   return out;
 }
 
+FrameExporter* MainWindow::startFrameExport(const QString& dir, double t0, double t1, double fps,
+                                            bool viewOnly, const QString& video, QString* error) {
+  if (!plan_) {
+    if (error) *error = tr("no plan to export");
+    return nullptr;
+  }
+  timeline_->pause();
+  auto* exporter = new FrameExporter(
+      [this, viewOnly](double t) {
+        timeline_->setTime(t);
+        return viewOnly ? view_->grab() : grab().toImage();
+      },
+      this);
+  FrameExporter::Job job;
+  job.dir = dir;
+  job.t0 = std::clamp(t0, 0.0, plan_->duration);
+  job.t1 = std::clamp(t1, job.t0, plan_->duration);
+  job.fps = fps;
+  job.video = video;
+  if (!exporter->start(job, error)) {
+    delete exporter;
+    return nullptr;
+  }
+  connect(exporter, &FrameExporter::finished, exporter, &QObject::deleteLater);
+  return exporter;
+}
+
 int MainWindow::exportFrames(const QString& dir, double t0, double t1, double fps, bool viewOnly,
                              const QString& video, QString* error) {
-  auto fail = [&](const QString& why) {
+  auto* exporter = startFrameExport(dir, t0, t1, fps, viewOnly, video, error);
+  if (!exporter) return -1;
+  QEventLoop loop;
+  int frames = 0;
+  QString why;
+  connect(exporter, &FrameExporter::finished, &loop, [&](int n, bool, const QString& e) {
+    frames = n;
+    why = e;
+    loop.quit();
+  });
+  loop.exec();
+  if (!why.isEmpty()) {
     if (error) *error = why;
     return -1;
-  };
-  if (!plan_) return fail(tr("no plan to export"));
-  if (!(fps > 0) || fps > 240) return fail(tr("fps must be in (0, 240]"));
-  t0 = std::clamp(t0, 0.0, plan_->duration);
-  t1 = std::clamp(t1, t0, plan_->duration);
-  if (!QDir().mkpath(dir)) return fail(tr("cannot create %1").arg(dir));
-  timeline_->pause();
-  const int frames = static_cast<int>(std::floor((t1 - t0) * fps)) + 1;
-  for (int i = 0; i < frames; ++i) {
-    timeline_->setTime(t0 + i / fps);
-    const QImage img = viewOnly ? view_->grab() : grab().toImage();
-    const QString f = QString("%1/frame_%2.png").arg(dir).arg(i, 5, 10, QChar('0'));
-    if (img.isNull() || !img.save(f, "PNG")) return fail(tr("cannot write %1").arg(f));
-  }
-  if (!video.isEmpty()) {
-    const QString ffmpeg = QStandardPaths::findExecutable("ffmpeg");
-    if (ffmpeg.isEmpty()) return fail(tr("ffmpeg is not installed: frames written, no video"));
-    QProcess p;
-    // Even sizes for yuv420p: crop one pixel when the frame is odd-sized.
-    p.start(ffmpeg, {"-y", "-loglevel", "error", "-framerate", QString::number(fps), "-i",
-                     dir + "/frame_%05d.png", "-vf", "crop=trunc(iw/2)*2:trunc(ih/2)*2", "-pix_fmt",
-                     "yuv420p", video});
-    if (!p.waitForFinished(600000) || p.exitCode() != 0)
-      return fail(tr("ffmpeg failed: %1").arg(QString::fromLocal8Bit(p.readAllStandardError())));
   }
   return frames;
 }

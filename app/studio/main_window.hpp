@@ -50,6 +50,7 @@ struct DocumentEdit;
 namespace tasp::studio {
 
 class DiskChangeWatch;
+class FrameExporter;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -151,8 +152,14 @@ class MainWindow : public QMainWindow {
   // Writes PNG frames of [t0, t1] at `fps` into `dir` (frame_00000.png ...)
   // and, when ffmpeg is installed and `video` is not empty, a video made of
   // them. Returns the number of frames written, -1 on an error (`error`).
+  // Waits for the export (FrameExporter), the event loop running meanwhile.
   int exportFrames(const QString& dir, double t0, double t1, double fps, bool viewOnly,
                    const QString& video, QString* error);
+  // The same export without waiting (File > Export Frames, with a progress
+  // dialog): the exporter, which deletes itself after `finished`, or null
+  // and `error`.
+  FrameExporter* startFrameExport(const QString& dir, double t0, double t1, double fps,
+                                  bool viewOnly, const QString& video, QString* error);
 
   // "Trust this project's programs?": a project whose skills name programs
   // not in the per-user trust file (tasp/project/trust.hpp) gets a dialog

@@ -70,3 +70,8 @@ tasp_gui_test(NAME batch_panel_test SOURCES batch_panel_test.cpp LIBS tasp_studi
               tasp::report_plots)
 target_compile_definitions(batch_panel_test PRIVATE TASP_CLI="$<TARGET_FILE:tasp>")
 add_dependencies(batch_panel_test tasp)
+
+# Runs: Export Frames on a worker with cancel; run history; the joint plot;
+# Find/Replace in the editors.
+tasp_gui_test(NAME runs_test SOURCES runs_test.cpp LIBS tasp_studio_window)
+target_include_directories(runs_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR})
