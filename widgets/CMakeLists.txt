@@ -2,7 +2,7 @@
 # inspectors, the planner runner). Depends on core; nothing in core depends
 # on it. Heavy headers (Qt is unavoidable here, but OSG and Eigen are not)
 # stay out of the public headers: the 3D view hides OSG behind a pimpl.
-find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets PrintSupport)
+find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets PrintSupport Charts)
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgViewer osgGA osgDB osgUtil osgText)
 # QScintilla for Qt 6 ships no CMake package on Debian 12.
 find_library(QSCINTILLA_LIBRARY NAMES qscintilla2_qt6 REQUIRED)
@@ -23,7 +23,7 @@ target_include_directories(tasp_widgets SYSTEM PRIVATE ${OPENSCENEGRAPH_INCLUDE_
 target_link_libraries(tasp_widgets
   PUBLIC Qt6::Widgets Qt6::OpenGLWidgets tasp::tamp tasp::verify tasp::project tasp::pddl tasp::scene
          tasp::batch
-  PRIVATE tasp_build_flags Qt6::OpenGL Qt6::PrintSupport ${QSCINTILLA_LIBRARY}
+  PRIVATE tasp_build_flags Qt6::OpenGL Qt6::PrintSupport Qt6::Charts ${QSCINTILLA_LIBRARY}
           ${OPENSCENEGRAPH_LIBRARIES} tasp::report_plots)
 # No QT_NO_KEYWORDS: QScintilla's headers use `signals:` and `slots:`. Our
 # own code writes Q_SIGNALS / Q_SLOTS / Q_EMIT all the same.

@@ -59,9 +59,12 @@
 #include "tasp/tamp/playback.hpp"
 #include "tasp/widgets/batch_panel.hpp"
 #include "tasp/widgets/envelope_panel.hpp"
+#include "tasp/widgets/find_replace_bar.hpp"
+#include "tasp/widgets/joint_plot.hpp"
 #include "tasp/widgets/pddl_editor.hpp"
 #include "tasp/widgets/plan_panels.hpp"
 #include "tasp/widgets/robot_project_dialog.hpp"
+#include "tasp/widgets/run_history.hpp"
 #include "tasp/widgets/scene_panel.hpp"
 #include "tasp/widgets/scene_view.hpp"
 #include "tasp/widgets/timeline.hpp"
@@ -241,6 +244,14 @@ void MainWindow::buildPanels() {
   buildSettingsForm();
 
   timeline_ = new widgets::Timeline(this);
+  jointPlot_ = new widgets::JointPlot(this);
+  connect(timeline_, &widgets::Timeline::planChanged, jointPlot_, &widgets::JointPlot::setPlan);
+  connect(timeline_, &widgets::Timeline::timeChanged, jointPlot_, &widgets::JointPlot::setTime);
+  connect(timeline_, &widgets::Timeline::laneSelected, jointPlot_, &widgets::JointPlot::setLane);
+  connect(jointPlot_, &widgets::JointPlot::laneChanged, timeline_, &widgets::Timeline::selectLane);
+  // Every run of the session; Open shows an earlier one's plan again.
+  runHistory_ = new widgets::RunHistory(this);
+  connect(runHistory_, &widgets::RunHistory::openRequested, this, &MainWindow::openRun);
   connect(timeline_, &widgets::Timeline::timeChanged, this, &MainWindow::onTime);
   inspector_ = new widgets::StateInspector(this);
   connect(timeline_, &widgets::Timeline::actionChanged, inspector_,
@@ -272,10 +283,28 @@ void MainWindow::buildPanels() {
   auto* dProject = dock(tr("Project"), "dock.project", projectTree_, Qt::LeftDockWidgetArea);
   auto* dView = dock(tr("3D View"), "dock.view", view_, Qt::RightDockWidgetArea);
   auto* dSettings = dock(tr("Planner"), "dock.planner", settingsPanel_, Qt::LeftDockWidgetArea);
-  auto* dEditors = dock(tr("Editors"), "dock.editors", tabs_, Qt::RightDockWidgetArea);
+  // The editor tabs with the Find/Replace bar under them, searching the
+  // current tab.
+  auto* editorsPanel = new QWidget(this);
+  auto* editorsLayout = new QVBoxLayout(editorsPanel);
+  editorsLayout->setContentsMargins(0, 0, 0, 0);
+  editorsLayout->setSpacing(0);
+  findBar_ = new widgets::FindReplaceBar(editorsPanel);
+  editorsLayout->addWidget(tabs_, 1);
+  editorsLayout->addWidget(findBar_);
+  connect(tabs_, &QTabWidget::currentChanged, this,
+          [this] { findBar_->setEditor(qobject_cast<QsciScintilla*>(tabs_->currentWidget())); });
+  auto* dEditors = dock(tr("Editors"), "dock.editors", editorsPanel, Qt::RightDockWidgetArea);
   splitDockWidget(dView, dEditors, Qt::Horizontal);
   auto* dInspector = dock(tr("State"), "dock.state", inspector_, Qt::RightDockWidgetArea);
-  auto* dTimeline = dock(tr("Timeline"), "dock.timeline", timeline_, Qt::BottomDockWidgetArea);
+  // The timeline with the selected lane's values plotted under it.
+  auto* timelineSplit = new QSplitter(Qt::Vertical, this);
+  timelineSplit->addWidget(timeline_);
+  timelineSplit->addWidget(jointPlot_);
+  timelineSplit->setStretchFactor(0, 1);
+  timelineSplit->setStretchFactor(1, 1);
+  auto* dTimeline = dock(tr("Timeline"), "dock.timeline", timelineSplit, Qt::BottomDockWidgetArea);
+  auto* dRuns = dock(tr("Runs"), "dock.runs", runHistory_, Qt::BottomDockWidgetArea);
   auto* dRefine =
       dock(tr("Refinement"), "dock.refinement", refinementPanel, Qt::BottomDockWidgetArea);
   auto* dProblems = dock(tr("Problems"), "dock.problems", problems_, Qt::BottomDockWidgetArea);
@@ -286,6 +315,7 @@ void MainWindow::buildPanels() {
   dEditors->raise();
   tabifyDockWidget(dRefine, dProblems);
   tabifyDockWidget(dProblems, dLog);
+  tabifyDockWidget(dLog, dRuns);
   dRefine->raise();
   // One bottom row: the timeline beside the refinement/problems/log tabs,
   // so the 3D view keeps most of the window.
@@ -297,8 +327,8 @@ void MainWindow::buildPanels() {
   resizeDocks({dView, dEditors, dProject, dTimeline, dRefine}, {600, 600, 600, 200, 200},
               Qt::Vertical);
   panelsMenu_ = new QMenu(tr("&Panels"), this);
-  for (QDockWidget* d :
-       {dView, dProject, dSettings, dEditors, dInspector, dTimeline, dRefine, dProblems, dLog})
+  for (QDockWidget* d : {dView, dProject, dSettings, dEditors, dInspector, dTimeline, dRefine,
+                         dProblems, dLog, dRuns})
     panelsMenu_->addAction(d->toggleViewAction());
   buildAuthoring();
   buildBatch();
@@ -406,6 +436,23 @@ void MainWindow::buildActions() {
     else if (e)
       e->redo();
   });
+
+  edit->addSeparator();
+  // Find/Replace in the current editor tab (widgets/find_replace_bar).
+  auto showFindBar = [this](bool replace) {
+    if (auto* d = findChild<QDockWidget*>("dock.editors")) {
+      d->show();
+      d->raise();
+    }
+    findBar_->setEditor(qobject_cast<QsciScintilla*>(tabs_->currentWidget()));
+    replace ? findBar_->showReplace() : findBar_->showFind();
+  };
+  edit->addAction(tr("&Find..."), QKeySequence::Find, this, [showFindBar] { showFindBar(false); });
+  edit->addAction(tr("Find and &Replace..."), QKeySequence(Qt::CTRL | Qt::Key_H), this,
+                  [showFindBar] { showFindBar(true); });
+  edit->addAction(tr("Find &Next"), QKeySequence::FindNext, this, [this] { findBar_->findNext(); });
+  edit->addAction(tr("Find &Previous"), QKeySequence::FindPrevious, this,
+                  [this] { findBar_->findPrevious(); });
 
   QMenu* runMenu = menuBar()->addMenu(tr("&Run"));
   runAction_ =
@@ -1292,6 +1339,23 @@ void MainWindow::onRunFinished(const widgets::RunOutcome& outcome) {
     statusRun_->clear();
     return;
   }
+  runHistory_->add(outcome, projectPath_);
+  showRun(outcome);
+  Q_EMIT runFinished(outcome.result->plan.has_value());
+}
+
+bool MainWindow::openRun(int index) {
+  if (index < 0 || index >= runHistory_->count()) return false;
+  const auto& entry = runHistory_->entry(index);
+  // A run of another project: that project first (its files in the
+  // editors), then the run's plan on it.
+  if (entry.projectFile != projectPath_ && !openProject(entry.projectFile)) return false;
+  showRun(entry.outcome);
+  statusBar()->showMessage(tr("Showing run %1").arg(entry.outcome.record.number), 5000);
+  return true;
+}
+
+void MainWindow::showRun(const widgets::RunOutcome& outcome) {
   const auto& r = *outcome.result;
   runLog_ = std::make_shared<const tamp::RefinementLog>(r.log);
   verification_ = outcome.verification;
@@ -1325,7 +1389,6 @@ void MainWindow::onRunFinished(const widgets::RunOutcome& outcome) {
     if (auto* d = findChild<QDockWidget*>("dock.refinement")) d->raise();
     refinements_->selectFirstFailure();
   }
-  Q_EMIT runFinished(r.plan.has_value());
 }
 
 void MainWindow::onTime(double t) {

@@ -44,6 +44,9 @@ class StateInspector;
 class Timeline;
 class ScenePanel;
 class EnvelopePanel;
+class FindReplaceBar;
+class JointPlot;
+class RunHistory;
 struct DocumentEdit;
 }  // namespace tasp::widgets
 
@@ -109,6 +112,15 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] QPlainTextEdit* logPanel() const { return log_; }
   [[nodiscard]] QTabWidget* editorTabs() const { return tabs_; }
   [[nodiscard]] QMenu* panelsMenu() const { return panelsMenu_; }
+  // Find/Replace (Ctrl+F, Ctrl+H) under the editor tabs.
+  [[nodiscard]] widgets::FindReplaceBar* findBar() const { return findBar_; }
+  // The selected timeline lane's values over the plan, under the timeline.
+  [[nodiscard]] widgets::JointPlot* jointPlot() const { return jointPlot_; }
+  // The Runs panel: every run of this session.
+  [[nodiscard]] widgets::RunHistory* runHistory() const { return runHistory_; }
+  // Shows run `index` of the Runs panel again (its plan, log and verdict),
+  // opening its project first when another is open; false when it cannot.
+  bool openRun(int index);
   [[nodiscard]] QUndoStack* settingsUndo() const { return settingsUndo_; }
   // The editor of a file of the project (absolute path), or null.
   [[nodiscard]] QsciScintilla* editorFor(const QString& path) const;
@@ -208,6 +220,8 @@ class MainWindow : public QMainWindow {
   void jumpTo(const QString& file, int line, int col);
   void onTime(double t);
   void onRunFinished(const widgets::RunOutcome& outcome);
+  // Puts a run's results on screen: plan, log, verdict, status.
+  void showRun(const widgets::RunOutcome& outcome);
   void onProgress(const widgets::RunProgress& p);
   void updateTitle();
   void offerRecovery();
@@ -255,6 +269,9 @@ class MainWindow : public QMainWindow {
   QTreeWidget* problems_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QTabWidget* tabs_ = nullptr;
+  widgets::FindReplaceBar* findBar_ = nullptr;
+  widgets::JointPlot* jointPlot_ = nullptr;
+  widgets::RunHistory* runHistory_ = nullptr;
   QWidget* settingsPanel_ = nullptr;
   QFormLayout* settingsForm_ = nullptr;
   QUndoStack* settingsUndo_ = nullptr;

@@ -1,5 +1,5 @@
 # Qt Test suites for the studio, run in an X server (run-gui-test.sh).
-find_package(Qt6 REQUIRED COMPONENTS Test)
+find_package(Qt6 REQUIRED COMPONENTS Test Charts)
 # tasp_gui_test(NAME <name> SOURCES ... [LIBS ...]): one Qt Test executable,
 # registered with CTest under the label `gui`.
 function(tasp_gui_test)
@@ -75,3 +75,4 @@ add_dependencies(batch_panel_test tasp)
 # Find/Replace in the editors.
 tasp_gui_test(NAME runs_test SOURCES runs_test.cpp LIBS tasp_studio_window)
 target_include_directories(runs_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR})
+target_link_libraries(runs_test PRIVATE Qt6::Charts)

@@ -28,13 +28,8 @@ constexpr int kSliderSteps = 10000;
 constexpr int kLaneHeight = 22;
 constexpr int kLabelWidth = 110;
 
-// The lane a segment is drawn on.
 QString laneOf(const tamp::RefinedPlan& plan, const skills::Segment& s) {
-  const auto& robot = plan.scene->robots[static_cast<std::size_t>(s.robot)];
-  QString name = QString::fromStdString(robot.name);
-  if (s.base) return name + " base";
-  if (!s.group.empty()) return name + " " + QString::fromStdString(s.group);
-  return name;
+  return timelineLane(plan, s);
 }
 
 QColor colourOf(skills::SegmentKind k) {
@@ -47,6 +42,14 @@ QColor colourOf(skills::SegmentKind k) {
 }
 
 }  // namespace
+
+QString timelineLane(const tamp::RefinedPlan& plan, const skills::Segment& s) {
+  const auto& robot = plan.scene->robots[static_cast<std::size_t>(s.robot)];
+  QString name = QString::fromStdString(robot.name);
+  if (s.base) return name + " base";
+  if (!s.group.empty()) return name + " " + QString::fromStdString(s.group);
+  return name;
+}
 
 // The painted part: lanes, blocks, cursor; click or drag to scrub.
 class TimelineCanvas : public QWidget {
@@ -88,6 +91,9 @@ class TimelineCanvas : public QWidget {
     for (int i = 0; i < lanes_.size(); ++i) {
       const int y = 16 + i * kLaneHeight;
       g.setPen(palette().text().color());
+      const bool selected = lanes_[i] == owner_->selectedLane();
+      if (selected) g.fillRect(QRect(0, y, kLabelWidth - 4, kLaneHeight), palette().highlight());
+      g.setPen(selected ? palette().highlightedText().color() : palette().text().color());
       g.drawText(QRect(4, y, kLabelWidth - 8, kLaneHeight), Qt::AlignVCenter | Qt::AlignLeft,
                  lanes_[i]);
       g.setPen(palette().mid().color());
@@ -126,7 +132,16 @@ class TimelineCanvas : public QWidget {
     const double cx = x(owner_->time());
     g.drawLine(QPointF(cx, 0), QPointF(cx, height()));
   }
-  void mousePressEvent(QMouseEvent* e) override { scrub(e->position().x()); }
+  void mousePressEvent(QMouseEvent* e) override {
+    // A lane's name selects the lane (the joint plot shows it); elsewhere
+    // a click scrubs.
+    if (e->position().x() < kLabelWidth) {
+      const int i = static_cast<int>(std::floor((e->position().y() - 16) / kLaneHeight));
+      if (i >= 0 && i < lanes_.size()) owner_->selectLane(lanes_[i]);
+      return;
+    }
+    scrub(e->position().x());
+  }
   void mouseMoveEvent(QMouseEvent* e) override {
     if (e->buttons() & Qt::LeftButton) scrub(e->position().x());
   }
@@ -199,13 +214,25 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
 
 Timeline::~Timeline() = default;
 
+void Timeline::selectLane(const QString& lane) {
+  if (lane == selectedLane_) return;
+  selectedLane_ = lane;
+  canvas_->update();
+  Q_EMIT laneSelected(lane);
+}
+
 void Timeline::setPlan(std::shared_ptr<const tamp::RefinedPlan> plan) {
   pause();
   plan_ = std::move(plan);
   time_ = 0;
   action_ = plan_ && !plan_->actions.empty() ? 0 : -1;
   canvas_->rebuild();
+  // The selected lane stays when the new plan has it, else the first lane.
+  if (!canvas_->lanes().contains(selectedLane_))
+    selectedLane_ = canvas_->lanes().isEmpty() ? QString() : canvas_->lanes().front();
   sync();
+  Q_EMIT planChanged(plan_);
+  Q_EMIT laneSelected(selectedLane_);
   Q_EMIT timeChanged(time_);
   Q_EMIT actionChanged(action_);
 }

@@ -10,6 +10,9 @@
 namespace tasp::tamp {
 struct RefinedPlan;
 }
+namespace tasp::skills {
+struct Segment;
+}
 
 class QCheckBox;
 class QComboBox;
@@ -21,6 +24,10 @@ class QToolButton;
 namespace tasp::widgets {
 
 class TimelineCanvas;
+
+// The lane a segment is drawn on: "<robot> base", "<robot> <group>", or the
+// robot's name (furniture lanes are the furniture's name).
+QString timelineLane(const tamp::RefinedPlan& plan, const skills::Segment& segment);
 
 class Timeline : public QWidget {
   Q_OBJECT
@@ -37,6 +44,10 @@ class Timeline : public QWidget {
   [[nodiscard]] bool looping() const;
   // Lanes as drawn, top to bottom ("spot base", "left_arm", "d1").
   [[nodiscard]] QStringList lanes() const;
+  // The lane whose name was clicked last ("" before any), shown highlighted;
+  // the joint plot under the timeline plots it.
+  [[nodiscard]] QString selectedLane() const { return selectedLane_; }
+  void selectLane(const QString& lane);
 
  public Q_SLOTS:
   void setTime(double t);
@@ -52,6 +63,8 @@ class Timeline : public QWidget {
  Q_SIGNALS:
   void timeChanged(double t);
   void actionChanged(int action);
+  void laneSelected(const QString& lane);
+  void planChanged(const std::shared_ptr<const tasp::tamp::RefinedPlan>& plan);
 
  private:
   void tick();
@@ -70,6 +83,7 @@ class Timeline : public QWidget {
   QLabel* timeLabel_ = nullptr;
   QTimer* timer_ = nullptr;
   bool syncing_ = false;
+  QString selectedLane_;
 };
 
 }  // namespace tasp::widgets
