@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "problems_panel.hpp"
 #include "tasp/project/project.hpp"
 #include "tasp/scene/mesh.hpp"
 #include "tasp/scene/package_resolver.hpp"
@@ -54,6 +55,7 @@ namespace tasp::studio {
 
 class DiskChangeWatch;
 class FrameExporter;
+struct PanelSpec;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -121,6 +123,10 @@ class MainWindow : public QMainWindow {
   // Shows run `index` of the Runs panel again (its plan, log and verdict),
   // opening its project first when another is open; false when it cannot.
   bool openRun(int index);
+  // The dock of a panel of the table (panel_table.hpp) by its id, or null.
+  [[nodiscard]] QDockWidget* panelDock(const char* id) const;
+  // View > Reset Layout: every panel shown, docked where the table puts it.
+  void resetLayout();
   [[nodiscard]] QUndoStack* settingsUndo() const { return settingsUndo_; }
   // The editor of a file of the project (absolute path), or null.
   [[nodiscard]] QsciScintilla* editorFor(const QString& path) const;
@@ -194,9 +200,24 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildActions();
+  // The docks and the Panels menu from the panel table (panels.cpp).
+  friend const std::vector<PanelSpec>& panelTable();
   void buildPanels();
-  QDockWidget* dock(const QString& title, const QString& objectName, QWidget* w,
-                    Qt::DockWidgetArea area);
+  void connectPanels();
+  void applyDefaultLayout();
+  QWidget* makeSceneView();
+  QWidget* makeProjectTree();
+  QWidget* makePlannerPanel();
+  QWidget* makeEditorTabs();
+  QWidget* makeStateInspector();
+  QWidget* makeTimeline();
+  QWidget* makeRefinementPanel();
+  QWidget* makeProblemsPanel();
+  QWidget* makeLogPanel();
+  QWidget* makeScenePanel();
+  QWidget* makeEnvelopePanel();
+  QWidget* makeBatchPanel();
+  QWidget* makeRunHistory();
   void rebuildRecentMenu();
   void addRecent(const QString& path);
   void newProject();
@@ -228,8 +249,6 @@ class MainWindow : public QMainWindow {
   void appendLog(const QString& line);
   // A warning: a message box, or in scripted mode a line on stderr.
   void warn(const QString& title, const QString& text);
-  void buildAuthoring();  // the Scene and Envelope docks
-  void buildBatch();      // the Batch dock
   void resetAuthoring();  // after a project is opened
   void authoringSelect(const QString& part, const QString& skill);
 
@@ -266,7 +285,7 @@ class MainWindow : public QMainWindow {
   widgets::RefinementTree* refinements_ = nullptr;
   QTextBrowser* attemptDetails_ = nullptr;
   QTreeWidget* projectTree_ = nullptr;
-  QTreeWidget* problems_ = nullptr;
+  ProblemsPanel* problems_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   widgets::FindReplaceBar* findBar_ = nullptr;

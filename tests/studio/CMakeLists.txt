@@ -76,3 +76,6 @@ add_dependencies(batch_panel_test tasp)
 tasp_gui_test(NAME runs_test SOURCES runs_test.cpp LIBS tasp_studio_window)
 target_include_directories(runs_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR})
 target_link_libraries(runs_test PRIVATE Qt6::Charts)
+# The window's structure: the panel table and Reset Layout, the Problems
+# panel, the status bar, the welcome page and New Project.
+tasp_gui_test(NAME studio_shell_test SOURCES studio_shell_test.cpp LIBS tasp_studio_window)
