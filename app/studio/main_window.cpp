@@ -267,19 +267,15 @@ void MainWindow::buildActions() {
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   edit->addAction(tr("&Undo"), QKeySequence::Undo, this, [this] {
-    if (auto* e = qobject_cast<QsciScintilla*>(tabs_->currentWidget()); e && e->hasFocus())
-      e->undo();
-    else if (settingsPanel_->isAncestorOf(QApplication::focusWidget()))
+    if (settingsPanel_->isAncestorOf(QApplication::focusWidget()))
       settingsUndo_->undo();
-    else if (e)
+    else if (auto* e = undoTarget())
       e->undo();
   });
   edit->addAction(tr("&Redo"), QKeySequence::Redo, this, [this] {
-    if (auto* e = qobject_cast<QsciScintilla*>(tabs_->currentWidget()); e && e->hasFocus())
-      e->redo();
-    else if (settingsPanel_->isAncestorOf(QApplication::focusWidget()))
+    if (settingsPanel_->isAncestorOf(QApplication::focusWidget()))
       settingsUndo_->redo();
-    else if (e)
+    else if (auto* e = undoTarget())
       e->redo();
   });
 
@@ -1473,9 +1469,23 @@ void MainWindow::authoringSelect(const QString& part, const QString& skill) {
   view_->setManipulated(scenePanel_->selected().isEmpty() ? std::string() : base.toStdString());
 }
 
+QsciScintilla* MainWindow::undoTarget() const {
+  auto* current = qobject_cast<QsciScintilla*>(tabs_->currentWidget());
+  if (current && current->hasFocus()) return current;
+  // From the Scene or Envelope form: the document its last edit went to,
+  // whichever tab is current (the edit is in that document's undo stack).
+  QWidget* focus = QApplication::focusWidget();
+  if (formEdited_ && focus &&
+      (scenePanel_->isAncestorOf(focus) || envelopePanel_->isAncestorOf(focus) ||
+       focus == scenePanel_ || focus == envelopePanel_))
+    return formEdited_;
+  return current;
+}
+
 bool MainWindow::applyDocumentEdit(const QString& file, const widgets::DocumentEdit& edit) {
   QsciScintilla* e = editorFor(file);
   if (!e) return false;
+  formEdited_ = e;
   const QByteArray before = e->text().toUtf8();
   const auto r = project::replaceYamlValue(
       std::string_view(before.constData(), static_cast<std::size_t>(before.size())), edit.path,

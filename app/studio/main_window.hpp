@@ -218,6 +218,9 @@ class MainWindow : public QMainWindow {
   QWidget* makeEnvelopePanel();
   QWidget* makeBatchPanel();
   QWidget* makeRunHistory();
+  // The editor Edit > Undo/Redo act on: the focused editor; from the Scene
+  // or Envelope form, the document the form last edited; else the current tab.
+  [[nodiscard]] QsciScintilla* undoTarget() const;
   void rebuildRecentMenu();
   void addRecent(const QString& path);
   void newProject();
@@ -291,6 +294,7 @@ class MainWindow : public QMainWindow {
   widgets::FindReplaceBar* findBar_ = nullptr;
   widgets::JointPlot* jointPlot_ = nullptr;
   widgets::RunHistory* runHistory_ = nullptr;
+  QPointer<QsciScintilla> formEdited_;  // the document the last form edit went to
   QWidget* settingsPanel_ = nullptr;
   QFormLayout* settingsForm_ = nullptr;
   QUndoStack* settingsUndo_ = nullptr;

@@ -11,9 +11,11 @@
 
 #include <Qsci/qsciscintilla.h>
 
-#include <QLineEdit>
 #include <QChart>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
 #include <QLineSeries>
+#include <QMenuBar>
 #include <QTableWidget>
 #include <QTreeWidget>
 
@@ -26,6 +28,7 @@
 #include "tasp/widgets/pddl_editor.hpp"
 #include "tasp/widgets/plan_runner.hpp"
 #include "tasp/widgets/run_history.hpp"
+#include "tasp/widgets/scene_panel.hpp"
 #include "tasp/widgets/scene_view.hpp"
 #include "tasp/widgets/timeline.hpp"
 
@@ -299,6 +302,37 @@ class RunsTest : public QObject {
     QCOMPARE(cursor->count(), 2);
     QCOMPARE(cursor->at(0).x(), w.timeline()->time());
     QCOMPARE(cursor->at(1).x(), w.timeline()->time());
+  }
+
+  // A Scene form edit while the domain's tab is current, then Edit > Undo
+  // (Ctrl+Z) from the form: the scene file's edit is undone, the domain
+  // untouched.
+  void undoAfterAFormEditUndoesItWhenItsTabIsNotCurrent() {
+    QTemporaryDir dir;
+    QVERIFY(copySussman(dir.path()));
+    MainWindow w;
+    w.show();
+    QVERIFY(w.openProject(dir.path() + "/project.yaml"));
+    auto* scene = w.editorFor(dir.filePath("scene.yaml"));
+    auto* domain = w.domainEditor();
+    QVERIFY(scene && domain);
+    w.editorTabs()->setCurrentWidget(domain);
+    const QString sceneText = scene->text(), domainText = domain->text();
+    w.scenePanel()->select("a");
+    auto* x = w.scenePanel()->field("x");
+    QVERIFY(x);
+    x->setValue(0.31);
+    Q_EMIT x->editingFinished();
+    QVERIFY(scene->text() != sceneText);
+    x->setFocus();
+    QAction* undo = nullptr;
+    for (auto* menu : w.menuBar()->findChildren<QMenu*>())
+      for (auto* a : menu->actions())
+        if (a->shortcut() == QKeySequence(QKeySequence::Undo)) undo = a;
+    QVERIFY(undo);
+    undo->trigger();
+    QCOMPARE(scene->text(), sceneText);
+    QCOMPARE(domain->text(), domainText);
   }
 };
 
