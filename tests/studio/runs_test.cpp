@@ -328,6 +328,7 @@ class RunsTest : public QObject {
     x->setValue(0.31);
     Q_EMIT x->editingFinished();
     QVERIFY(scene->text() != sceneText);
+    QApplication::setActiveWindow(&w);  // focusWidget() is null in an inactive window
     x->setFocus();
     QAction* undo = nullptr;
     for (auto* menu : w.menuBar()->findChildren<QMenu*>())
