@@ -13,6 +13,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -28,6 +29,7 @@
 #include <QMetaEnum>
 #include <QPlainTextEdit>
 #include <QProcess>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QSaveFile>
 #include <QSettings>
@@ -49,6 +51,7 @@
 #include <cstdio>
 
 #include "disk_change_watch.hpp"
+#include "frame_exporter.hpp"
 #include "problems_panel.hpp"
 #include "tasp/common/files.hpp"
 #include "tasp/motion/motion.hpp"
@@ -61,9 +64,11 @@
 #include "tasp/tamp/playback.hpp"
 #include "tasp/widgets/batch_panel.hpp"
 #include "tasp/widgets/envelope_panel.hpp"
+#include "tasp/widgets/find_replace_bar.hpp"
 #include "tasp/widgets/pddl_editor.hpp"
 #include "tasp/widgets/plan_panels.hpp"
 #include "tasp/widgets/robot_project_dialog.hpp"
+#include "tasp/widgets/run_history.hpp"
 #include "tasp/widgets/scene_panel.hpp"
 #include "tasp/widgets/scene_view.hpp"
 #include "tasp/widgets/timeline.hpp"
@@ -255,13 +260,34 @@ void MainWindow::buildActions() {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Export Frames to Folder"));
     if (dir.isEmpty()) return;
     QString error;
-    const int n = exportFrames(
+    auto* exporter = startFrameExport(
         dir, 0, plan_->duration, 30, true,
         QStandardPaths::findExecutable("ffmpeg").isEmpty() ? QString() : dir + "/plan.mp4", &error);
-    if (n < 0)
+    if (!exporter) {
       QMessageBox::warning(this, tr("Export Frames"), error);
-    else
-      statusBar()->showMessage(tr("Wrote %1 frames to %2").arg(n).arg(dir), 5000);
+      return;
+    }
+    // Window-modal: the window keeps drawing and answering, only its input
+    // waits; Cancel stops the export after the frame being written.
+    auto* dialog = new QProgressDialog(tr("Exporting frames to %1").arg(dir), tr("Cancel"), 0,
+                                       exporter->total(), this);
+    dialog->setWindowModality(Qt::WindowModal);
+    dialog->setMinimumDuration(0);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(exporter, &FrameExporter::progress, dialog, &QProgressDialog::setValue);
+    connect(dialog, &QProgressDialog::canceled, exporter, &FrameExporter::cancel);
+    connect(exporter, &FrameExporter::finished, this,
+            [this, dialog, dir](int n, bool cancelled, const QString& why) {
+              dialog->close();
+              if (!why.isEmpty())
+                QMessageBox::warning(this, tr("Export Frames"), why);
+              else
+                statusBar()->showMessage((cancelled ? tr("Cancelled: wrote %1 frames to %2")
+                                                    : tr("Wrote %1 frames to %2"))
+                                             .arg(n)
+                                             .arg(dir),
+                                         5000);
+            });
   });
   file->addAction(tr("Export Plan &JSON..."), this, [this] {
     if (!plan_) return;
@@ -275,21 +301,34 @@ void MainWindow::buildActions() {
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   edit->addAction(tr("&Undo"), QKeySequence::Undo, this, [this] {
-    if (auto* e = qobject_cast<QsciScintilla*>(tabs_->currentWidget()); e && e->hasFocus())
-      e->undo();
-    else if (settingsPanel_->isAncestorOf(QApplication::focusWidget()))
+    if (settingsPanel_->isAncestorOf(QApplication::focusWidget()))
       settingsUndo_->undo();
-    else if (e)
+    else if (auto* e = undoTarget())
       e->undo();
   });
   edit->addAction(tr("&Redo"), QKeySequence::Redo, this, [this] {
-    if (auto* e = qobject_cast<QsciScintilla*>(tabs_->currentWidget()); e && e->hasFocus())
-      e->redo();
-    else if (settingsPanel_->isAncestorOf(QApplication::focusWidget()))
+    if (settingsPanel_->isAncestorOf(QApplication::focusWidget()))
       settingsUndo_->redo();
-    else if (e)
+    else if (auto* e = undoTarget())
       e->redo();
   });
+
+  edit->addSeparator();
+  // Find/Replace in the current editor tab (widgets/find_replace_bar).
+  auto showFindBar = [this](bool replace) {
+    if (auto* d = panelDock("editors")) {
+      d->show();
+      d->raise();
+    }
+    findBar_->setEditor(qobject_cast<QsciScintilla*>(tabs_->currentWidget()));
+    replace ? findBar_->showReplace() : findBar_->showFind();
+  };
+  edit->addAction(tr("&Find..."), QKeySequence::Find, this, [showFindBar] { showFindBar(false); });
+  edit->addAction(tr("Find and &Replace..."), QKeySequence(Qt::CTRL | Qt::Key_H), this,
+                  [showFindBar] { showFindBar(true); });
+  edit->addAction(tr("Find &Next"), QKeySequence::FindNext, this, [this] { findBar_->findNext(); });
+  edit->addAction(tr("Find &Previous"), QKeySequence::FindPrevious, this,
+                  [this] { findBar_->findPrevious(); });
 
   QMenu* runMenu = menuBar()->addMenu(tr("&Run"));
   runAction_ =
@@ -1023,7 +1062,7 @@ void MainWindow::jumpTo(const QString& file, int line, int col) {
   auto* e = openEditor(file);
   if (!e) return;
   tabs_->setCurrentWidget(e);
-  if (auto* dockW = qobject_cast<QDockWidget*>(tabs_->parentWidget())) dockW->raise();
+  if (auto* dockW = panelDock("editors")) dockW->raise();
   if (auto* pe = qobject_cast<widgets::PddlEditor*>(e))
     pe->goTo(std::max(1, line), std::max(1, col));
   else
@@ -1178,6 +1217,23 @@ void MainWindow::onRunFinished(const widgets::RunOutcome& outcome) {
     statusRun_->clear();
     return;
   }
+  runHistory_->add(outcome, projectPath_);
+  showRun(outcome);
+  Q_EMIT runFinished(outcome.result->plan.has_value());
+}
+
+bool MainWindow::openRun(int index) {
+  if (index < 0 || index >= runHistory_->count()) return false;
+  const auto& entry = runHistory_->entry(index);
+  // A run of another project: that project first (its files in the
+  // editors), then the run's plan on it.
+  if (entry.projectFile != projectPath_ && !openProject(entry.projectFile)) return false;
+  showRun(entry.outcome);
+  statusBar()->showMessage(tr("Showing run %1").arg(entry.outcome.record.number), 5000);
+  return true;
+}
+
+void MainWindow::showRun(const widgets::RunOutcome& outcome) {
   const auto& r = *outcome.result;
   runLog_ = std::make_shared<const tamp::RefinementLog>(r.log);
   verification_ = outcome.verification;
@@ -1211,7 +1267,6 @@ void MainWindow::onRunFinished(const widgets::RunOutcome& outcome) {
     if (auto* d = findChild<QDockWidget*>("dock.refinement")) d->raise();
     refinements_->selectFirstFailure();
   }
-  Q_EMIT runFinished(r.plan.has_value());
 }
 
 void MainWindow::clearAttempt() {
@@ -1275,35 +1330,49 @@ std::vector<std::array<double, 3>> MainWindow::trailOf(int action) const {
   return out;
 }
 
+FrameExporter* MainWindow::startFrameExport(const QString& dir, double t0, double t1, double fps,
+                                            bool viewOnly, const QString& video, QString* error) {
+  if (!plan_) {
+    if (error) *error = tr("no plan to export");
+    return nullptr;
+  }
+  timeline_->pause();
+  auto* exporter = new FrameExporter(
+      [this, viewOnly](double t) {
+        timeline_->setTime(t);
+        return viewOnly ? view_->grab() : grab().toImage();
+      },
+      this);
+  FrameExporter::Job job;
+  job.dir = dir;
+  job.t0 = std::clamp(t0, 0.0, plan_->duration);
+  job.t1 = std::clamp(t1, job.t0, plan_->duration);
+  job.fps = fps;
+  job.video = video;
+  if (!exporter->start(job, error)) {
+    delete exporter;
+    return nullptr;
+  }
+  connect(exporter, &FrameExporter::finished, exporter, &QObject::deleteLater);
+  return exporter;
+}
+
 int MainWindow::exportFrames(const QString& dir, double t0, double t1, double fps, bool viewOnly,
                              const QString& video, QString* error) {
-  auto fail = [&](const QString& why) {
+  auto* exporter = startFrameExport(dir, t0, t1, fps, viewOnly, video, error);
+  if (!exporter) return -1;
+  QEventLoop loop;
+  int frames = 0;
+  QString why;
+  connect(exporter, &FrameExporter::finished, &loop, [&](int n, bool, const QString& e) {
+    frames = n;
+    why = e;
+    loop.quit();
+  });
+  loop.exec();
+  if (!why.isEmpty()) {
     if (error) *error = why;
     return -1;
-  };
-  if (!plan_) return fail(tr("no plan to export"));
-  if (!(fps > 0) || fps > 240) return fail(tr("fps must be in (0, 240]"));
-  t0 = std::clamp(t0, 0.0, plan_->duration);
-  t1 = std::clamp(t1, t0, plan_->duration);
-  if (!QDir().mkpath(dir)) return fail(tr("cannot create %1").arg(dir));
-  timeline_->pause();
-  const int frames = static_cast<int>(std::floor((t1 - t0) * fps)) + 1;
-  for (int i = 0; i < frames; ++i) {
-    timeline_->setTime(t0 + i / fps);
-    const QImage img = viewOnly ? view_->grab() : grab().toImage();
-    const QString f = QString("%1/frame_%2.png").arg(dir).arg(i, 5, 10, QChar('0'));
-    if (img.isNull() || !img.save(f, "PNG")) return fail(tr("cannot write %1").arg(f));
-  }
-  if (!video.isEmpty()) {
-    const QString ffmpeg = QStandardPaths::findExecutable("ffmpeg");
-    if (ffmpeg.isEmpty()) return fail(tr("ffmpeg is not installed: frames written, no video"));
-    QProcess p;
-    // Even sizes for yuv420p: crop one pixel when the frame is odd-sized.
-    p.start(ffmpeg, {"-y", "-loglevel", "error", "-framerate", QString::number(fps), "-i",
-                     dir + "/frame_%05d.png", "-vf", "crop=trunc(iw/2)*2:trunc(ih/2)*2", "-pix_fmt",
-                     "yuv420p", video});
-    if (!p.waitForFinished(600000) || p.exitCode() != 0)
-      return fail(tr("ffmpeg failed: %1").arg(QString::fromLocal8Bit(p.readAllStandardError())));
   }
   return frames;
 }
@@ -1473,9 +1542,23 @@ void MainWindow::authoringSelect(const QString& part, const QString& skill) {
   view_->setManipulated(scenePanel_->selected().isEmpty() ? std::string() : base.toStdString());
 }
 
+QsciScintilla* MainWindow::undoTarget() const {
+  auto* current = qobject_cast<QsciScintilla*>(tabs_->currentWidget());
+  if (current && current->hasFocus()) return current;
+  // From the Scene or Envelope form: the document its last edit went to,
+  // whichever tab is current (the edit is in that document's undo stack).
+  QWidget* focus = QApplication::focusWidget();
+  if (formEdited_ && focus &&
+      (scenePanel_->isAncestorOf(focus) || envelopePanel_->isAncestorOf(focus) ||
+       focus == scenePanel_ || focus == envelopePanel_))
+    return formEdited_;
+  return current;
+}
+
 bool MainWindow::applyDocumentEdit(const QString& file, const widgets::DocumentEdit& edit) {
   QsciScintilla* e = editorFor(file);
   if (!e) return false;
+  formEdited_ = e;
   const QByteArray before = e->text().toUtf8();
   const auto r = project::replaceYamlValue(
       std::string_view(before.constData(), static_cast<std::size_t>(before.size())), edit.path,

@@ -45,6 +45,9 @@ class StateInspector;
 class Timeline;
 class ScenePanel;
 class EnvelopePanel;
+class FindReplaceBar;
+class JointPlot;
+class RunHistory;
 struct DocumentEdit;
 }  // namespace tasp::widgets
 
@@ -52,6 +55,7 @@ namespace tasp::studio {
 
 class DiskChangeWatch;
 class WelcomePage;
+class FrameExporter;
 struct PanelSpec;
 
 class MainWindow : public QMainWindow {
@@ -115,6 +119,15 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] QPlainTextEdit* logPanel() const { return log_; }
   [[nodiscard]] QTabWidget* editorTabs() const { return tabs_; }
   [[nodiscard]] QMenu* panelsMenu() const { return panelsMenu_; }
+  // Find/Replace (Ctrl+F, Ctrl+H) under the editor tabs.
+  [[nodiscard]] widgets::FindReplaceBar* findBar() const { return findBar_; }
+  // The selected timeline lane's values over the plan, under the timeline.
+  [[nodiscard]] widgets::JointPlot* jointPlot() const { return jointPlot_; }
+  // The Runs panel: every run of this session.
+  [[nodiscard]] widgets::RunHistory* runHistory() const { return runHistory_; }
+  // Shows run `index` of the Runs panel again (its plan, log and verdict),
+  // opening its project first when another is open; false when it cannot.
+  bool openRun(int index);
   // The dock of a panel of the table (panel_table.hpp) by its id, or null.
   [[nodiscard]] QDockWidget* panelDock(const char* id) const;
   // The welcome page (shown while no project is open) and the folder of
@@ -166,8 +179,14 @@ class MainWindow : public QMainWindow {
   // Writes PNG frames of [t0, t1] at `fps` into `dir` (frame_00000.png ...)
   // and, when ffmpeg is installed and `video` is not empty, a video made of
   // them. Returns the number of frames written, -1 on an error (`error`).
+  // Waits for the export (FrameExporter), the event loop running meanwhile.
   int exportFrames(const QString& dir, double t0, double t1, double fps, bool viewOnly,
                    const QString& video, QString* error);
+  // The same export without waiting (File > Export Frames, with a progress
+  // dialog): the exporter, which deletes itself after `finished`, or null
+  // and `error`.
+  FrameExporter* startFrameExport(const QString& dir, double t0, double t1, double fps,
+                                  bool viewOnly, const QString& video, QString* error);
 
   // "Trust this project's programs?": a project whose skills name programs
   // not in the per-user trust file (tasp/project/trust.hpp) gets a dialog
@@ -209,6 +228,10 @@ class MainWindow : public QMainWindow {
   QWidget* makeBatchPanel();
   QWidget* makeWelcomePage();
   void raiseStartPanel();
+  QWidget* makeRunHistory();
+  // The editor Edit > Undo/Redo act on: the focused editor; from the Scene
+  // or Envelope form, the document the form last edited; else the current tab.
+  [[nodiscard]] QsciScintilla* undoTarget() const;
   void rebuildRecentMenu();
   void addRecent(const QString& path);
   void openDialog();
@@ -233,6 +256,8 @@ class MainWindow : public QMainWindow {
   // Leaves a failure's attempt shown by showAttempt: banner and highlight go.
   void clearAttempt();
   void onRunFinished(const widgets::RunOutcome& outcome);
+  // Puts a run's results on screen: plan, log, verdict, status.
+  void showRun(const widgets::RunOutcome& outcome);
   void onProgress(const widgets::RunProgress& p);
   void updateTitle();
   void offerRecovery();
@@ -281,6 +306,10 @@ class MainWindow : public QMainWindow {
   ProblemsPanel* problems_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QTabWidget* tabs_ = nullptr;
+  widgets::FindReplaceBar* findBar_ = nullptr;
+  widgets::JointPlot* jointPlot_ = nullptr;
+  widgets::RunHistory* runHistory_ = nullptr;
+  QPointer<QsciScintilla> formEdited_;  // the document the last form edit went to
   QWidget* settingsPanel_ = nullptr;
   QFormLayout* settingsForm_ = nullptr;
   QUndoStack* settingsUndo_ = nullptr;

@@ -25,7 +25,10 @@
 #include "problems_panel.hpp"
 #include "tasp/widgets/batch_panel.hpp"
 #include "tasp/widgets/envelope_panel.hpp"
+#include "tasp/widgets/find_replace_bar.hpp"
+#include "tasp/widgets/joint_plot.hpp"
 #include "tasp/widgets/plan_panels.hpp"
+#include "tasp/widgets/run_history.hpp"
 #include "tasp/widgets/scene_panel.hpp"
 #include "tasp/widgets/scene_view.hpp"
 #include "tasp/widgets/timeline.hpp"
@@ -55,6 +58,7 @@ const std::vector<PanelSpec>& panelTable() {
       {"scene", QT_TR_NOOP("Scene"), Qt::LeftDockWidgetArea, P::TabbedWith, "project", false, {}, &MainWindow::makeScenePanel},
       {"envelope", QT_TR_NOOP("Envelope"), Qt::LeftDockWidgetArea, P::TabbedWith, "project", false, {}, &MainWindow::makeEnvelopePanel},
       {"batch", QT_TR_NOOP("Batch"), Qt::BottomDockWidgetArea, P::TabbedWith, "refinement", false, {}, &MainWindow::makeBatchPanel},
+      {"runs", QT_TR_NOOP("Runs"), Qt::BottomDockWidgetArea, P::TabbedWith, "refinement", false, {}, &MainWindow::makeRunHistory},
   };
   // clang-format on
   return table;
@@ -164,10 +168,21 @@ QWidget* MainWindow::makePlannerPanel() {
 }
 
 QWidget* MainWindow::makeEditorTabs() {
-  tabs_ = new QTabWidget(this);
+  // The editor tabs with the Find/Replace bar under them, searching the
+  // current tab.
+  auto* panel = new QWidget(this);
+  auto* layout = new QVBoxLayout(panel);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  tabs_ = new QTabWidget(panel);
   tabs_->setDocumentMode(true);
   tabs_->setMovable(true);
-  return tabs_;
+  findBar_ = new widgets::FindReplaceBar(panel);
+  layout->addWidget(tabs_, 1);
+  layout->addWidget(findBar_);
+  connect(tabs_, &QTabWidget::currentChanged, this,
+          [this] { findBar_->setEditor(qobject_cast<QsciScintilla*>(tabs_->currentWidget())); });
+  return panel;
 }
 
 QWidget* MainWindow::makeStateInspector() {
@@ -176,9 +191,24 @@ QWidget* MainWindow::makeStateInspector() {
 }
 
 QWidget* MainWindow::makeTimeline() {
-  timeline_ = new widgets::Timeline(this);
+  // The timeline with the selected lane's values plotted under it.
+  auto* panel = new QSplitter(Qt::Vertical, this);
+  timeline_ = new widgets::Timeline(panel);
   connect(timeline_, &widgets::Timeline::timeChanged, this, &MainWindow::onTime);
-  return timeline_;
+  jointPlot_ = new widgets::JointPlot(panel);
+  connect(timeline_, &widgets::Timeline::planChanged, jointPlot_, &widgets::JointPlot::setPlan);
+  connect(timeline_, &widgets::Timeline::timeChanged, jointPlot_, &widgets::JointPlot::setTime);
+  connect(timeline_, &widgets::Timeline::laneSelected, jointPlot_, &widgets::JointPlot::setLane);
+  connect(jointPlot_, &widgets::JointPlot::laneChanged, timeline_, &widgets::Timeline::selectLane);
+  panel->addWidget(timeline_);
+  panel->addWidget(jointPlot_);
+  return panel;
+}
+
+QWidget* MainWindow::makeRunHistory() {
+  runHistory_ = new widgets::RunHistory(this);
+  connect(runHistory_, &widgets::RunHistory::openRequested, this, &MainWindow::openRun);
+  return runHistory_;
 }
 
 QWidget* MainWindow::makeRefinementPanel() {

@@ -1,5 +1,5 @@
 # Qt Test suites for the studio, run in an X server (run-gui-test.sh).
-find_package(Qt6 REQUIRED COMPONENTS Test)
+find_package(Qt6 REQUIRED COMPONENTS Test Charts)
 # tasp_gui_test(NAME <name> SOURCES ... [LIBS ...]): one Qt Test executable,
 # registered with CTest under the label `gui`.
 function(tasp_gui_test)
@@ -71,6 +71,11 @@ tasp_gui_test(NAME batch_panel_test SOURCES batch_panel_test.cpp LIBS tasp_studi
 target_compile_definitions(batch_panel_test PRIVATE TASP_CLI="$<TARGET_FILE:tasp>")
 add_dependencies(batch_panel_test tasp)
 
+# Runs: Export Frames on a worker with cancel; run history; the joint plot;
+# Find/Replace in the editors.
+tasp_gui_test(NAME runs_test SOURCES runs_test.cpp LIBS tasp_studio_window)
+target_include_directories(runs_test SYSTEM PRIVATE ${QSCINTILLA_INCLUDE_DIR})
+target_link_libraries(runs_test PRIVATE Qt6::Charts)
 # The window's structure: the panel table and Reset Layout, the Problems
 # panel, the status bar, the welcome page and New Project.
 tasp_gui_test(NAME studio_shell_test SOURCES studio_shell_test.cpp LIBS tasp_studio_window)
