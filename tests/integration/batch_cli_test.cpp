@@ -365,7 +365,7 @@ TEST(BatchFile, MistakesAreLocatedErrors) {
       {"projects: [" + p + "]\nseeds: 1\noutput: o\nsettings:\n  samples_per_action: [10, 0]\n",
        "b.yaml:5:28: error: `samples_per_action` must be in [1, 100000], got 0"},
       {"projects: [" + p + "]\nseeds: 1\noutput: o\nsettings:\n  task_planner: [gbfs, nope]\n",
-       "b.yaml:5:24: error: `task_planner` must be one of gbfs, "},
+       "b.yaml:5:24: error: `task_planner` must be one of portfolio, gbfs, "},
       {"projects: [" + p + "]\nseeds: 1\noutput: o\nsettings:\n  seed: [1, 2]\n",
        "b.yaml:5:3: error: `seed` is not a setting of the matrix"},
       {"projects: [" + p + "]\nseeds: [1, 9..3]\noutput: o\n",

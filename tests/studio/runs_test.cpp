@@ -12,6 +12,7 @@
 #include <Qsci/qsciscintilla.h>
 
 #include <QChart>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QLineSeries>
@@ -284,10 +285,8 @@ class RunsTest : public QObject {
           const auto world = tasp::tamp::worldAt(*plan, t);
           QVERIFY(world);
           const double expected = world->configuration(robot)[static_cast<std::size_t>(variable)];
-          // Where the lane rests the plot holds its last waypoint; the
-          // world there is the next segment's start, which can differ from
-          // it by a solver's tolerance (7e-5 rad seen), not more.
-          QVERIFY2(std::abs(valueAt(curve.points, t) - expected) < 1e-3,
+          // Linear between waypoints, held where the lane rests: as playback.
+          QVERIFY2(std::abs(valueAt(curve.points, t) - expected) < 1e-6,
                    qPrintable(QString("%1 at %2 s: plot %3, world %4")
                                   .arg(curve.variable)
                                   .arg(t)
@@ -329,7 +328,17 @@ class RunsTest : public QObject {
     Q_EMIT x->editingFinished();
     QVERIFY(scene->text() != sceneText);
     QApplication::setActiveWindow(&w);  // focusWidget() is null in an inactive window
+    // The user edits in the Scene panel, so it is the dock's visible tab (a
+    // hidden widget cannot take the focus); the editor tab stays the domain.
+    auto* sceneDock = w.panelDock("scene");
+    QVERIFY(sceneDock);
+    sceneDock->show();
+    sceneDock->raise();
+    QCoreApplication::processEvents();
+    QVERIFY(x->isVisible());
     x->setFocus();
+    QCOMPARE(QApplication::focusWidget(), static_cast<QWidget*>(x));
+    QCOMPARE(w.editorTabs()->currentWidget(), static_cast<QWidget*>(domain));
     QAction* undo = nullptr;
     for (auto* menu : w.menuBar()->findChildren<QMenu*>())
       for (auto* a : menu->actions())

@@ -18,10 +18,12 @@ namespace tasp::widgets {
 
 namespace {
 
-// Appends a point, first holding the curve's last value up to `t` when the
-// lane did not move in between.
-void append(JointPlot::Curve& curve, double t, double value) {
-  if (!curve.points.empty() && curve.points.back().x() < t)
+// Appends a point. A segment's first point (`rests`) first holds the curve's
+// last value up to `t`: the lane did not move since its previous segment.
+// Within a segment the value moves linearly between waypoints, as playback
+// (tamp::worldAt) interpolates it, so no hold is added there.
+void append(JointPlot::Curve& curve, double t, double value, bool rests = true) {
+  if (rests && !curve.points.empty() && curve.points.back().x() < t)
     curve.points.emplace_back(t, curve.points.back().y());
   curve.points.emplace_back(t, value);
 }
@@ -111,12 +113,23 @@ void JointPlot::rebuild() {
       double t = a.start;
       for (const auto& s : a.segments) {
         const auto& traj = s.trajectory;
-        if (timelineLane(*plan_, s) == lane)
+        // A column's variable is the segment's robot variable, as playback
+        // (tamp::worldAt) reads it; a trajectory's own names may be empty.
+        if (timelineLane(*plan_, s) == lane) {
+          const auto& vars =
+              plan_->scene->robots[static_cast<std::size_t>(s.robot)].model->variables();
+          auto columnName = [&](std::size_t j) {
+            if (j < s.variables.size() && s.variables[j] >= 0 &&
+                static_cast<std::size_t>(s.variables[j]) < vars.size())
+              return QString::fromStdString(vars[static_cast<std::size_t>(s.variables[j])].name);
+            return j < traj.variableNames.size() ? QString::fromStdString(traj.variableNames[j])
+                                                 : QString();
+          };
           for (std::size_t k = 0; k < traj.waypoints.size() && k < traj.times.size(); ++k)
-            for (std::size_t j = 0; j < traj.waypoints[k].size() && j < traj.variableNames.size();
-                 ++j)
-              append(curveFor(curves_, QString::fromStdString(traj.variableNames[j])),
-                     t + traj.times[k], traj.waypoints[k][j]);
+            for (std::size_t j = 0; j < traj.waypoints[k].size(); ++j)
+              if (const QString name = columnName(j); !name.isEmpty())
+                append(curveFor(curves_, name), t + traj.times[k], traj.waypoints[k][j], k == 0);
+        }
         for (const auto& f : s.furniture) {
           const auto& robot = plan_->scene->robots[static_cast<std::size_t>(f.robot)];
           if (QString::fromStdString(robot.name) != lane) continue;
@@ -127,7 +140,7 @@ void JointPlot::rebuild() {
                   : tr("joint %1").arg(f.variable);
           auto& c = curveFor(curves_, name);
           append(c, t, f.from);
-          append(c, t + traj.duration(), f.to);
+          append(c, t + traj.duration(), f.to, false);
         }
         t += traj.duration();
       }

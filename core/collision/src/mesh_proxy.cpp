@@ -4,6 +4,7 @@
 #include "mesh_proxy.hpp"
 
 #include <cstring>
+#include <limits>
 #include <mutex>
 #include <unordered_map>
 #include <vector>
@@ -42,10 +43,15 @@ std::size_t gCachedPoints = 0;
 std::uint64_t gClock = 0;
 
 void evictUntil(std::size_t room) {
-  while (!gCache.empty() && gCachedPoints + room > kMaxCachedPoints) {
-    auto oldest = gCache.begin();
+  while (gCachedPoints + room > kMaxCachedPoints) {
+    auto oldest = gCache.end();
+    std::uint64_t oldestUse = std::numeric_limits<std::uint64_t>::max();
     for (auto it = gCache.begin(); it != gCache.end(); ++it)
-      if (it->second.lastUse < oldest->second.lastUse) oldest = it;
+      if (it->second.lastUse < oldestUse) {
+        oldestUse = it->second.lastUse;
+        oldest = it;
+      }
+    if (oldest == gCache.end()) return;
     gCachedPoints -= oldest->second.points.size();
     gCache.erase(oldest);
   }
