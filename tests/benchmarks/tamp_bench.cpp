@@ -431,7 +431,8 @@ bool checkProject(const std::string& path, const project::LoadedProject& lp) {
 }
 
 // ------------------------------------------------------ shipped projects
-void projectTable(int seeds, const std::string& only) {
+// Every projects/*/project.yaml in name order; with `only`, just that one.
+std::vector<fs::path> shippedProjects(const std::string& only) {
   std::vector<fs::path> files;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(kProjects, ec)) {
@@ -439,12 +440,16 @@ void projectTable(int seeds, const std::string& only) {
     if (e.is_directory() && fs::exists(p)) files.push_back(p);
   }
   std::sort(files.begin(), files.end());
-  if (!only.empty()) {
+  if (!only.empty())
     std::erase_if(files, [&](const fs::path& p) { return p.parent_path().filename() != only; });
-    if (files.empty()) {
-      std::printf("no project `%s` under %s\n", only.c_str(), kProjects.c_str());
-      return;
-    }
+  return files;
+}
+
+void projectTable(int seeds, const std::string& only) {
+  const std::vector<fs::path> files = shippedProjects(only);
+  if (files.empty() && !only.empty()) {
+    std::printf("no project `%s` under %s\n", only.c_str(), kProjects.c_str());
+    return;
   }
   std::printf("\n## Shipped projects (%s/*/project.yaml), seeds 1..%d\n\n", kProjects.c_str(),
               seeds);
@@ -501,15 +506,7 @@ void projectTable(int seeds, const std::string& only) {
 // Every shipped project planned per seed on the exact geometry, then with
 // the proxies (alternating, so both see the same machine load).
 void geometryTable(int seeds, const std::string& only) {
-  std::vector<fs::path> files;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(kProjects, ec)) {
-    const fs::path p = e.path() / "project.yaml";
-    if (e.is_directory() && fs::exists(p)) files.push_back(p);
-  }
-  std::sort(files.begin(), files.end());
-  if (!only.empty())
-    std::erase_if(files, [&](const fs::path& p) { return p.parent_path().filename() != only; });
+  const std::vector<fs::path> files = shippedProjects(only);
   std::printf("\n## Exact geometry vs collision proxies, seeds 1..%d\n\n", seeds);
   std::printf(
       "Median Timings.total and setup (tamp::plan wall time outside it: building the world) in\n"
